@@ -1,0 +1,96 @@
+# dyncouple: a POSIX-ish Makefile (GNU make features: wildcard, pattern rules).
+# Every lib/*.c goes into one static library; every cmd/NAME.c becomes
+# bin/NAME; every tests/c/NAME.c becomes a test program in $(TBIN).
+# `make SAN=1 check` builds and tests everything under ASan+UBSan in
+# build/san/ without touching the normal build.
+
+PREFIX  ?= /usr/local
+DESTDIR ?=
+MANDIR  ?= $(PREFIX)/share/man
+
+CC      ?= cc
+CFLAGS  ?= -O2 -g
+WARN     = -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+STD      = -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE
+LDLIBS   = -lcsv -lgsl -lgslcblas -lm
+VERSION  = 0.1.0
+
+ifeq ($(SAN),1)
+BUILD    = build/san
+BIN      = build/san/bin
+SANFLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+else
+BUILD    = build/obj
+BIN      = bin
+SANFLAGS =
+endif
+TBIN     = $(BUILD)/t
+
+ALL_CFLAGS = $(STD) $(WARN) $(CFLAGS) $(SANFLAGS) -Ilib -DDYNCOUPLE_VERSION='"$(VERSION)"'
+
+LIB_SRC  = $(wildcard lib/*.c)
+LIB_OBJ  = $(LIB_SRC:lib/%.c=$(BUILD)/lib/%.o)
+LIB_A    = $(BUILD)/libdyncouple.a
+TOOLS    = $(patsubst cmd/%.c,%,$(wildcard cmd/*.c))
+PROGS    = $(TOOLS:%=$(BIN)/%)
+TPROGS   = $(patsubst tests/c/%.c,$(TBIN)/%,$(wildcard tests/c/*.c))
+MANS     = $(wildcard man/*.1)
+
+.PHONY: all deps check test-progs lint bench demo fuzz install uninstall clean
+
+all: $(PROGS)
+
+# Missing Debian packages are installed once per checkout (the stamp).
+DEPS_STAMP = build/.deps-ok
+deps $(DEPS_STAMP): scripts/install-deps.sh
+	sh scripts/install-deps.sh
+	@mkdir -p build && touch $(DEPS_STAMP)
+
+$(BUILD)/lib/%.o: lib/%.c $(wildcard lib/*.h) | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -c -o $@ $<
+
+$(LIB_A): $(LIB_OBJ)
+	@mkdir -p $(@D)
+	rm -f $@
+	ar rcs $@ $(LIB_OBJ)
+
+$(BIN)/%: cmd/%.c $(LIB_A) $(wildcard lib/*.h)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -o $@ $< $(LIB_A) $(SANFLAGS) $(LDLIBS)
+
+$(TBIN)/%: tests/c/%.c $(LIB_A) $(wildcard lib/*.h)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -o $@ $< $(LIB_A) $(SANFLAGS) $(LDLIBS)
+
+test-progs: $(TPROGS)
+
+# The README's test command.  Ends with the line "N passed, N failed".
+check: all test-progs
+	DYNCOUPLE_BIN=$(CURDIR)/$(BIN) DYNCOUPLE_TBIN=$(CURDIR)/$(TBIN) sh scripts/run-tests.sh
+
+lint:
+	mandoc -Tlint -Wwarning $(MANS)
+
+bench: all test-progs
+	DYNCOUPLE_BIN=$(CURDIR)/$(BIN) DYNCOUPLE_TBIN=$(CURDIR)/$(TBIN) sh scripts/run-bench.sh
+
+demo: all test-progs
+	sh examples/demo.sh
+
+fuzz: $(DEPS_STAMP)
+	sh fuzz/run.sh
+
+install: all
+	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(PREFIX)/share/dyncouple
+	for t in $(TOOLS); do cp $(BIN)/$$t $(DESTDIR)$(PREFIX)/bin/$$t; done
+	for m in $(MANS); do cp $$m $(DESTDIR)$(MANDIR)/man1/; done
+	if [ -n "$$(ls data 2>/dev/null)" ]; then cp data/* $(DESTDIR)$(PREFIX)/share/dyncouple/; fi
+
+uninstall:
+	for t in $(TOOLS); do rm -f $(DESTDIR)$(PREFIX)/bin/$$t; done
+	for m in $(MANS); do rm -f $(DESTDIR)$(MANDIR)/man1/$$(basename $$m); done
+	rm -rf $(DESTDIR)$(PREFIX)/share/dyncouple
+
+clean:
+	rm -rf bin build

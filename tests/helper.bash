@@ -1,0 +1,23 @@
+# Common setup for every tests/*.bats file: `load helper` in setup().
+# The binaries under test come from $DYNCOUPLE_BIN (make check sets it;
+# by default ../bin), test programs from $DYNCOUPLE_TBIN.
+export LC_ALL=C
+TOP="$(cd "$BATS_TEST_DIRNAME/.." && pwd)"
+BIN="${DYNCOUPLE_BIN:-$TOP/bin}"
+TBIN="${DYNCOUPLE_TBIN:-$TOP/build/obj/t}"
+load /usr/lib/bats/bats-support/load.bash
+load /usr/lib/bats/bats-assert/load.bash
+
+# assert_close ACTUAL EXPECTED RELTOL [ABSTOL]: |a-e| <= max(reltol*|e|, abstol)
+assert_close() {
+	awk -v a="$1" -v e="$2" -v r="$3" -v t="${4:-0}" 'BEGIN {
+		d = a - e; if (d < 0) d = -d; m = e < 0 ? -e : e;
+		lim = r * m; if (t > lim) lim = t;
+		if (a == "" || d > lim) { printf "expected %s within %s (rel %s, abs %s), got %s\n", e, lim, r, t, a; exit 1 } }' ||
+		return 1
+}
+
+# col NAME < csv: prints column NAME of each data row (plain CSV, no quotes).
+col() {
+	awk -F, -v n="$1" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == n) c = i; if (!c) exit 3; next } { print $c }'
+}
