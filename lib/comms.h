@@ -1,0 +1,112 @@
+/*
+ * comms: the leader-to-follower radio link (MODEL.md section 7, article
+ * Section 5.1).
+ *
+ * Every message carries its send time.  Each message's delay is drawn
+ * from a normal distribution (default mean 45 ms, standard deviation
+ * 10 ms, article ref [19]); a draw below zero is rejected and drawn again
+ * (a truncated normal: at the defaults the truncation sits 4.5 standard
+ * deviations below the mean and moves the mean by less than 1e-6 s).
+ *
+ * Two delivery policies, since independent delays can reorder messages:
+ *   COMMS_LATEST_WINS  (default) a message is delivered at its own
+ *       arrival time; one that arrives after a newer message was already
+ *       delivered is dropped (counted in n_dropped).  The follower always
+ *       holds the freshest information.
+ *   COMMS_IN_ORDER     a message is delivered at max(its arrival, the
+ *       previous message's delivery): no message is lost or reordered,
+ *       a late one holds back those behind it (head-of-line blocking).
+ *
+ * The receiver brings the received state to the present with Eq 8 of
+ * the article, p_now = p_sent + v_sent*(t_now - t_sent), whose error is
+ * 0.5*a_leader*(t_now - t_sent)^2 (Eq 9).  The speed is brought forward
+ * the same way one derivative down, v_now = v_sent + a_sent*(t_now -
+ * t_sent) (ours; exact for constant acceleration), unless
+ * extrapolate_speed is 0.
+ *
+ * With disturbances off every message is delivered at its send time.
+ * The random state lives in the struct; the same seed gives the same
+ * delays.  This module never prints and never exits.
+ */
+#ifndef COMMS_H
+#define COMMS_H
+
+#define COMMS_QUEUE_MAX 256     /* messages in flight */
+
+enum comms_policy {
+	COMMS_LATEST_WINS = 0,
+	COMMS_IN_ORDER = 1
+};
+
+/* What the leader sends: its state at t_sent_s. */
+struct comms_msg {
+	double t_sent_s;
+	double x_m;             /* leader's rear coupler face position */
+	double v_mps;
+	double a_mps2;
+	double jerk_mps3;
+	double tb_N;            /* leader's T/B command (whole train) */
+	double t_arrive_s;      /* filled by comms_send */
+};
+
+struct comms_params {
+	double delay_mean_s;    /* 0.045 (article) */
+	double delay_std_s;     /* 0.010 (article) */
+	int policy;             /* enum comms_policy */
+	int extrapolate_speed;  /* 1: v_now = v_sent + a_sent*age */
+	int disturbances;       /* 0: zero delay */
+};
+
+struct comms {
+	struct comms_params p;
+	void *rng;              /* gsl_rng *, owned */
+	struct comms_msg queue[COMMS_QUEUE_MAX];   /* in flight, ring */
+	int head, count;
+	struct comms_msg latest;        /* freshest delivered message */
+	int have_latest;
+	double last_delivery_s; /* COMMS_IN_ORDER: delivery time of the last */
+	long n_sent, n_delivered, n_dropped;
+	double last_delay_s;    /* delay drawn for the last message sent */
+};
+
+/* Fills P with the defaults above (disturbances on, latest-wins). */
+void comms_params_default(struct comms_params *p);
+
+/*
+ * Checks P; returns NULL when valid, else a reason ("delay_std_s must be
+ * >= 0") for the caller to print.
+ */
+const char *comms_params_check(const struct comms_params *p);
+
+/* Returns 0, or -1 when P is invalid or the generator cannot be allocated. */
+int comms_init(struct comms *c, const struct comms_params *p,
+    unsigned long long seed);
+void comms_free(struct comms *c);
+
+/* Draws one delay (s, >= 0) from C's generator; 0 with disturbances off. */
+double comms_draw_delay(struct comms *c);
+
+/*
+ * Sends MSG (its t_sent_s set by the caller; messages sent in increasing
+ * t_sent_s).  Returns 0, or -1 when COMMS_QUEUE_MAX messages are in
+ * flight or t_sent_s decreases.
+ */
+int comms_send(struct comms *c, const struct comms_msg *msg);
+
+/*
+ * Delivers every message due by T_NOW_S.  Returns the number delivered
+ * now; the freshest delivered message is in c->latest (have_latest 1
+ * from the first delivery on).
+ */
+int comms_receive(struct comms *c, double t_now_s);
+
+/*
+ * Eq 8: brings MSG to T_NOW_S.  Writes the position, speed and
+ * acceleration (the last unchanged) now.  EXTRAPOLATE_SPEED as in the
+ * params.
+ */
+void comms_extrapolate(const struct comms_msg *msg, double t_now_s,
+    int extrapolate_speed, double *x_now_m, double *v_now_mps,
+    double *a_now_mps2);
+
+#endif
