@@ -2,6 +2,7 @@
 # The binaries under test come from $DYNCOUPLE_BIN (make check sets it;
 # by default ../bin), test programs from $DYNCOUPLE_TBIN.
 export LC_ALL=C
+bats_require_minimum_version 1.5.0
 TOP="$(cd "$BATS_TEST_DIRNAME/.." && pwd)"
 BIN="${DYNCOUPLE_BIN:-$TOP/bin}"
 TBIN="${DYNCOUPLE_TBIN:-$TOP/build/obj/t}"
