@@ -1,0 +1,263 @@
+/*
+ * gapref: transitional gap references in closed form.  See gapref.h for
+ * the formulas (MODEL.md section 3, article Eqs 5-7).
+ */
+#include <math.h>
+#include <stddef.h>
+
+#include "gapref.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+const char *
+gapref_strerror(enum gapref_status st)
+{
+	switch (st) {
+	case GAPREF_OK:
+		return "no error";
+	case GAPREF_BAD_D0:
+	case GAPREF_BAD_HR:
+	case GAPREF_BAD_AMAX:
+		return "must be greater than 0";
+	case GAPREF_BAD_TM:
+		return "must be greater than 0 (tanh) or 10 (exp, Eq 7: sigma > 0)";
+	case GAPREF_BAD_HOLD:
+		return "must be at least 0";
+	case GAPREF_NO_TM:
+		return "no tm closes this d0 with this amax";
+	case GAPREF_NOT_CLOSED:
+		return "d0 is not the closure of amax and tm";
+	}
+	return "unknown error";
+}
+
+double
+gapref_exp_sigma(double tm_s)
+{
+	return (0.5 * tm_s - 5.0) / 3.0;           /* Eq 7 */
+}
+
+/* I(tm) = int_0^tm g(x - tm/2) dx, the area of one truncated bell. */
+static double
+bell_area(double tm_s)
+{
+	double sigma = gapref_exp_sigma(tm_s);
+
+	return sigma * sqrt(2.0 * M_PI) * erf(0.5 * tm_s / (sigma * sqrt(2.0)));
+}
+
+double
+gapref_exp_d0(double amax_mps2, double tm_s)
+{
+	return amax_mps2 * tm_s * bell_area(tm_s);
+}
+
+double
+gapref_exp_amax(double d0_m, double tm_s)
+{
+	return d0_m / (tm_s * bell_area(tm_s));
+}
+
+enum gapref_status
+gapref_exp_tm(double d0_m, double amax_mps2, double *tm_s)
+{
+	double lo = 10.0, hi = 20.0, mid;
+	int i;
+
+	if (!(d0_m > 0.0) || !(amax_mps2 > 0.0))
+		return GAPREF_NO_TM;
+	/* The closure grows from 0 at tm = 10 without bound. */
+	while (gapref_exp_d0(amax_mps2, hi) < d0_m) {
+		lo = hi;
+		hi *= 2.0;
+		if (hi > 1e15)
+			return GAPREF_NO_TM;
+	}
+	for (i = 0; i < 200; i++) {
+		mid = 0.5 * (lo + hi);
+		if (mid <= lo || mid >= hi)
+			break;
+		if (gapref_exp_d0(amax_mps2, mid) < d0_m)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	*tm_s = hi;
+	return GAPREF_OK;
+}
+
+static enum gapref_status
+check_common(double d0_m, double pre_s, double post_s)
+{
+	if (!(d0_m > 0.0) || !isfinite(d0_m))
+		return GAPREF_BAD_D0;
+	if (!(pre_s >= 0.0) || !(post_s >= 0.0) || !isfinite(pre_s) ||
+	    !isfinite(post_s))
+		return GAPREF_BAD_HOLD;
+	return GAPREF_OK;
+}
+
+enum gapref_status
+gapref_init_tanh(struct gapref *g, enum gapref_process process, double d0_m,
+    double hr, double tm_s, double pre_s, double post_s)
+{
+	enum gapref_status st = check_common(d0_m, pre_s, post_s);
+
+	if (st != GAPREF_OK)
+		return st;
+	if (!(hr > 0.0) || !isfinite(hr))
+		return GAPREF_BAD_HR;
+	if (!(tm_s > 0.0) || !isfinite(tm_s))
+		return GAPREF_BAD_TM;
+	*g = (struct gapref){ .shape = GAPREF_TANH, .process = process,
+	    .d0_m = d0_m, .hr = hr, .tm_s = tm_s, .pre_s = pre_s,
+	    .post_s = post_s };
+	return GAPREF_OK;
+}
+
+enum gapref_status
+gapref_init_exp(struct gapref *g, enum gapref_process process, double d0_m,
+    double amax_mps2, double tm_s, double pre_s, double post_s)
+{
+	enum gapref_status st = check_common(d0_m, pre_s, post_s);
+	double sigma;
+
+	if (st != GAPREF_OK)
+		return st;
+	if (!(amax_mps2 > 0.0) || !isfinite(amax_mps2))
+		return GAPREF_BAD_AMAX;
+	if (!(tm_s > 10.0) || !isfinite(tm_s))
+		return GAPREF_BAD_TM;
+	if (fabs(gapref_exp_d0(amax_mps2, tm_s) - d0_m) > 1e-9 * d0_m)
+		return GAPREF_NOT_CLOSED;
+	sigma = gapref_exp_sigma(tm_s);
+	*g = (struct gapref){ .shape = GAPREF_EXP, .process = process,
+	    .d0_m = d0_m, .tm_s = tm_s, .amax_mps2 = amax_mps2,
+	    .sigma_s = sigma, .pre_s = pre_s, .post_s = post_s };
+	g->c_s = 0.5 * tm_s;
+	g->k_s = sigma * sqrt(0.5 * M_PI);
+	g->y0 = g->c_s / (sigma * sqrt(2.0));
+	g->erf_y0 = erf(g->y0);
+	g->erfc_y0 = erfc(g->y0);
+	g->g_c = exp(-g->y0 * g->y0);
+	return GAPREF_OK;
+}
+
+double
+gapref_duration(const struct gapref *g)
+{
+	return g->pre_s + 2.0 * g->tm_s + g->post_s;
+}
+
+static void
+eval_tanh(const struct gapref *g, double tau, struct gapref_sample *s)
+{
+	double sgn = g->process == GAPREF_COUPLE ? 1.0 : -1.0;
+	double u = g->hr * (tau - g->tm_s);
+	double ch = cosh(u);
+	double sech2 = 1.0 / (ch * ch);
+	double th = tanh(u);
+	double hr = g->hr, d0 = g->d0_m;
+
+	/* (d0/2)(1 - s tanh u) = d0/(1 + exp(2 s u)), without cancellation. */
+	s->gap_m = d0 / (1.0 + exp(2.0 * sgn * u));
+	s->rate_mps = -sgn * 0.5 * d0 * hr * sech2;
+	s->acc_mps2 = sgn * d0 * hr * hr * th * sech2;
+	s->jerk_mps3 = sgn * d0 * hr * hr * hr * sech2 * (1.0 - 3.0 * th * th);
+}
+
+/*
+ * G(t) = int_0^t g(x - c) dx.  Left of the bell's centre the erf sum is
+ * written with erfc, which keeps its relative accuracy near t = 0.
+ */
+static double
+exp_area(const struct gapref *g, double t)
+{
+	double y = (t - g->c_s) / (g->sigma_s * sqrt(2.0));
+
+	if (y < 0.0)
+		return g->k_s * (erfc(-y) - g->erfc_y0);
+	return g->k_s * (erf(y) + g->erf_y0);
+}
+
+/*
+ * Q(t) = amax int_0^t G = amax((t - c) G(t) + sigma^2 (g(t - c) - g(c))),
+ * with g(t - c) - g(c) = g(c) expm1(t (2c - t) / (2 sigma^2)).
+ */
+static double
+exp_closed(const struct gapref *g, double t)
+{
+	double s2 = g->sigma_s * g->sigma_s;
+
+	return g->amax_mps2 * ((t - g->c_s) * exp_area(g, t) +
+	    s2 * g->g_c * expm1(t * (2.0 * g->c_s - t) / (2.0 * s2)));
+}
+
+static void
+eval_exp(const struct gapref *g, double tau, struct gapref_sample *s)
+{
+	double a = g->amax_mps2, s2 = g->sigma_s * g->sigma_s;
+	double x, bell, closed_far, rest;
+	int couple = g->process == GAPREF_COUPLE;
+
+	if (tau < 0.0 || tau > 2.0 * g->tm_s) {
+		s->gap_m = (tau < 0.0) == couple ? g->d0_m : 0.0;
+		s->rate_mps = s->acc_mps2 = s->jerk_mps3 = 0.0;
+		return;
+	}
+	if (tau <= g->tm_s) {
+		/* First bell: braking towards the leader (coupling). */
+		x = tau - g->c_s;
+		bell = exp(-x * x / (2.0 * s2));
+		s->acc_mps2 = -a * bell;
+		s->jerk_mps3 = a * x / s2 * bell;
+		s->rate_mps = -a * exp_area(g, tau);
+		closed_far = exp_closed(g, tau);
+		s->gap_m = couple ? g->d0_m - closed_far : closed_far;
+	} else {
+		/* Second bell, mirrored: the rate is symmetric about tm. */
+		x = tau - 3.0 * g->c_s;
+		bell = exp(-x * x / (2.0 * s2));
+		s->acc_mps2 = a * bell;
+		s->jerk_mps3 = -a * x / s2 * bell;
+		s->rate_mps = -a * exp_area(g, 2.0 * g->tm_s - tau);
+		rest = exp_closed(g, 2.0 * g->tm_s - tau);
+		s->gap_m = couple ? rest : g->d0_m - rest;
+	}
+	if (!couple) {
+		s->rate_mps = -s->rate_mps;
+		s->acc_mps2 = -s->acc_mps2;
+		s->jerk_mps3 = -s->jerk_mps3;
+	}
+}
+
+void
+gapref_eval(const struct gapref *g, double t_s, struct gapref_sample *s)
+{
+	double tau = t_s - g->pre_s;
+
+	if (g->shape == GAPREF_TANH)
+		eval_tanh(g, tau, s);
+	else
+		eval_exp(g, tau, s);
+}
+
+void
+gapref_maxima(const struct gapref *g, double *rate_mps, double *acc_mps2,
+    double *jerk_mps3)
+{
+	double d0 = g->d0_m, hr = g->hr;
+
+	if (g->shape == GAPREF_TANH) {
+		*rate_mps = 0.5 * d0 * hr;
+		*acc_mps2 = d0 * hr * hr * 2.0 / (3.0 * sqrt(3.0));
+		*jerk_mps3 = d0 * hr * hr * hr;
+	} else {
+		/* Rate peaks at tm (one bell's area); jerk at sigma off centre. */
+		*rate_mps = g->amax_mps2 * 2.0 * g->k_s * g->erf_y0;
+		*acc_mps2 = g->amax_mps2;
+		*jerk_mps3 = g->amax_mps2 / (g->sigma_s * sqrt(exp(1.0)));
+	}
+}
