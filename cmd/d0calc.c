@@ -1,0 +1,239 @@
+/*
+ * d0calc: the starting gap d0 of a coupling (MODEL.md section 2).
+ *
+ * With no operand it prints one row from its options; given a CSV whose
+ * columns are parameter names (any subset) it prints one row per input
+ * row, the missing parameters taken from the options.
+ */
+#include <err.h>
+#include <errno.h>
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "csvio.h"
+#include "d0.h"
+#include "opt.h"
+
+#define USAGE \
+	"usage: d0calc [--speed-kmh kmh] [--at mps2] [--td s] [--tr s] [--ab mps2]\n" \
+	"              [--es mps] [--ed m] [--ds m] [--ws factor] [--round m]\n" \
+	"              [--precision n] [file]\n" \
+	"       d0calc --help | --version\n"
+
+/* Output columns: the parameters (d0_param_info order), then the results. */
+static const char *const result_columns[] = {
+	"v1_mps", "de1_m", "de2_m", "d0_m", "d0_rounded_m",
+};
+#define NRESULTS ((int)(sizeof(result_columns) / sizeof(result_columns[0])))
+
+enum { OPT_HELP = 256, OPT_VERSION, OPT_PRECISION, OPT_PARAM };
+
+static void
+usage(void)
+{
+	fputs(USAGE, stderr);
+	exit(2);
+}
+
+/* A bad option value: the message, then the usage, exit 2. */
+static void
+bad_option(const char *msg)
+{
+	warnx("%s", msg);
+	usage();
+}
+
+static void
+write_or_die(struct csvout *out, int status)
+{
+	if (status != 0)
+		errx(1, "%s", out->err[0] ? out->err : "write error");
+}
+
+static void
+write_row(struct csvout *out, const struct d0_params *p)
+{
+	struct d0_result r;
+	double res[NRESULTS];
+	int i;
+
+	d0_compute(p, &r);
+	res[0] = r.v1_mps;
+	res[1] = r.de1_m;
+	res[2] = r.de2_m;
+	res[3] = r.d0_m;
+	res[4] = r.d0_rounded_m;
+	for (i = 0; i < D0_NPARAMS; i++)
+		write_or_die(out, csvout_num(out, p->v[i]));
+	for (i = 0; i < NRESULTS; i++)
+		write_or_die(out, csvout_num(out, res[i]));
+	write_or_die(out, csvout_end_row(out));
+}
+
+static int
+is_result_column(const char *name)
+{
+	int i;
+
+	for (i = 0; i < NRESULTS; i++)
+		if (strcmp(name, result_columns[i]) == 0)
+			return 1;
+	return 0;
+}
+
+/*
+ * Reads parameter sets from PATH and writes one row each.  Columns that
+ * are results of d0calc are ignored (so that its output reads back);
+ * any other column must be a parameter.
+ */
+static void
+run_file(struct csvout *out, const char *path, const struct d0_params *base)
+{
+	char msg[CSVIO_ERRLEN];
+	struct csvin *in;
+	int colof[D0_NPARAMS];
+	struct d0_params p;
+	const char *reason;
+	int i, n, r, bad;
+	long rows = 0;
+
+	if ((in = csvin_open(path, msg, sizeof(msg))) == NULL)
+		errx(1, "%s", msg);
+	if (csvin_read_header(in) != 0)
+		errx(1, "%s", csvin_error(in));
+	for (i = 0; i < D0_NPARAMS; i++)
+		colof[i] = csvin_column(in, d0_param_info[i].column);
+	n = csvin_ncols(in);
+	for (i = 0; i < n; i++) {
+		const char *name = csvin_colname(in, i);
+
+		if (d0_param_by_column(name) < 0 && !is_result_column(name))
+			errx(1, "%s:%ld: %s: unknown column (not a parameter)",
+			    csvin_name(in), csvin_line(in), name);
+	}
+	while ((r = csvin_next(in)) == 1) {
+		p = *base;
+		for (i = 0; i < D0_NPARAMS; i++) {
+			if (colof[i] < 0)
+				continue;
+			if (csvin_number(in, colof[i], &p.v[i]) != 0)
+				errx(1, "%s", csvin_error(in));
+			reason = d0_check_param((enum d0_param)i, p.v[i]);
+			if (reason != NULL) {
+				csvin_fail(in, colof[i], reason);
+				errx(1, "%s", csvin_error(in));
+			}
+		}
+		bad = d0_check(&p, &reason);
+		if (bad >= 0) {
+			/* Only the speed error against the speed is left. */
+			int col = colof[bad] >= 0 ? colof[bad] :
+			    colof[D0_SPEED_KMH];
+
+			csvin_fail(in, col, reason);
+			errx(1, "%s", csvin_error(in));
+		}
+		write_row(out, &p);
+		rows++;
+	}
+	if (r < 0)
+		errx(1, "%s", csvin_error(in));
+	if (rows == 0) {
+		csvin_fail(in, -1, "no data rows");
+		errx(1, "%s", csvin_error(in));
+	}
+	csvin_close(in);
+}
+
+int
+main(int argc, char *argv[])
+{
+	static struct option longopts[D0_NPARAMS + 4];
+	const char *given[D0_NPARAMS] = { 0 };
+	char msg[CSVIO_ERRLEN], argbuf[64];
+	const char *names[D0_NPARAMS + NRESULTS];
+	struct csvout out;
+	struct d0_params p;
+	const char *reason;
+	long precision = 17;
+	int ch, i, idx, bad;
+
+	for (i = 0; i < D0_NPARAMS; i++)
+		longopts[i] = (struct option){ d0_param_info[i].option,
+		    required_argument, NULL, OPT_PARAM };
+	longopts[i++] = (struct option){ "precision", required_argument,
+	    NULL, OPT_PRECISION };
+	longopts[i++] = (struct option){ "help", no_argument, NULL, OPT_HELP };
+	longopts[i++] = (struct option){ "version", no_argument, NULL,
+	    OPT_VERSION };
+	longopts[i] = (struct option){ 0 };
+
+	d0_defaults(&p);
+	opterr = 0;
+	while ((ch = getopt_long(argc, argv, ":", longopts, &idx)) != -1) {
+		switch (ch) {
+		case OPT_PARAM:
+			snprintf(argbuf, sizeof(argbuf), "--%s",
+			    d0_param_info[idx].option);
+			if (opt_strtod(optarg, &p.v[idx]) != 0) {
+				snprintf(msg, sizeof(msg), "%s: not a finite "
+				    "number: '%s'", argbuf, optarg);
+				bad_option(msg);
+			}
+			reason = d0_check_param((enum d0_param)idx, p.v[idx]);
+			if (reason != NULL) {
+				snprintf(msg, sizeof(msg), "%s: %s: '%s'",
+				    argbuf, reason, optarg);
+				bad_option(msg);
+			}
+			given[idx] = optarg;
+			break;
+		case OPT_PRECISION:
+			if (opt_long("--precision", optarg, 1, 17, &precision,
+			    msg, sizeof(msg)) != 0)
+				bad_option(msg);
+			break;
+		case OPT_HELP:
+			fputs(USAGE, stdout);
+			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
+		case OPT_VERSION:
+			printf("d0calc %s\n", DYNCOUPLE_VERSION);
+			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
+		case ':':
+			warnx("%s: missing value", argv[optind - 1]);
+			usage();
+			break;
+		default:
+			warnx("%s: unknown option", argv[optind - 1]);
+			usage();
+		}
+	}
+	argc -= optind;
+	argv += optind;
+	if (argc > 1) {
+		warnx("%s: extra operand", argv[1]);
+		usage();
+	}
+	bad = d0_check(&p, &reason);
+	if (bad >= 0) {
+		snprintf(msg, sizeof(msg), "--%s: %s: '%s'",
+		    d0_param_info[bad].option, reason,
+		    given[bad] ? given[bad] : "default");
+		bad_option(msg);
+	}
+
+	for (i = 0; i < D0_NPARAMS; i++)
+		names[i] = d0_param_info[i].column;
+	for (i = 0; i < NRESULTS; i++)
+		names[D0_NPARAMS + i] = result_columns[i];
+	csvout_init(&out, 1, (int)precision);
+	write_or_die(&out, csvout_header(&out, names, D0_NPARAMS + NRESULTS));
+	if (argc == 1)
+		run_file(&out, argv[0], &p);
+	else
+		write_row(&out, &p);
+	write_or_die(&out, csvout_flush(&out));
+	return 0;
+}
