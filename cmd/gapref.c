@@ -1,0 +1,305 @@
+/*
+ * gapref: writes a transitional gap reference over time, with the holds
+ * before and after the transition (MODEL.md section 3).
+ */
+#include <err.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "csvio.h"
+#include "gapref.h"
+#include "opt.h"
+
+#define USAGE \
+	"usage: gapref --shape tanh|exp --process couple|decouple [--d0 m|-]\n" \
+	"              [--hr 1/s] [--tm s] [--amax mps2] [--pre s] [--post s]\n" \
+	"              [--dt s] [--precision n]\n" \
+	"       gapref --help | --version\n"
+
+#define DEFAULT_DT 0.01         /* s: 100 samples per second */
+#define MAX_ROWS 1e12           /* more rows than any disk holds */
+
+enum {
+	OPT_SHAPE = 256, OPT_PROCESS, OPT_D0, OPT_HR, OPT_TM, OPT_AMAX,
+	OPT_PRE, OPT_POST, OPT_DT, OPT_PRECISION, OPT_HELP, OPT_VERSION
+};
+
+static const struct option longopts[] = {
+	{ "shape",     required_argument, NULL, OPT_SHAPE },
+	{ "process",   required_argument, NULL, OPT_PROCESS },
+	{ "d0",        required_argument, NULL, OPT_D0 },
+	{ "hr",        required_argument, NULL, OPT_HR },
+	{ "tm",        required_argument, NULL, OPT_TM },
+	{ "amax",      required_argument, NULL, OPT_AMAX },
+	{ "pre",       required_argument, NULL, OPT_PRE },
+	{ "post",      required_argument, NULL, OPT_POST },
+	{ "dt",        required_argument, NULL, OPT_DT },
+	{ "precision", required_argument, NULL, OPT_PRECISION },
+	{ "help",      no_argument,       NULL, OPT_HELP },
+	{ "version",   no_argument,       NULL, OPT_VERSION },
+	{ NULL, 0, NULL, 0 }
+};
+
+static const char *const shapes[] = { "tanh", "exp", NULL };
+static const char *const processes[] = { "couple", "decouple", NULL };
+static const char *const columns[] = {
+	"t_s", "gap_m", "gap_rate_mps", "gap_acc_mps2", "gap_jerk_mps3",
+};
+
+static void
+usage(void)
+{
+	fputs(USAGE, stderr);
+	exit(2);
+}
+
+static void
+bad_option(const char *msg)
+{
+	warnx("%s", msg);
+	usage();
+}
+
+static void
+write_or_die(struct csvout *out, int status)
+{
+	if (status != 0)
+		errx(1, "%s", out->err[0] ? out->err : "write error");
+}
+
+/*
+ * The starting gap from the first data row of a d0calc stream on
+ * standard input: its d0_rounded_m column, else its d0_m column.
+ */
+static double
+read_d0(void)
+{
+	char msg[CSVIO_ERRLEN];
+	struct csvin *in;
+	double d0;
+	int col, r;
+
+	if ((in = csvin_open("-", msg, sizeof(msg))) == NULL)
+		errx(1, "%s", msg);
+	if (csvin_read_header(in) != 0)
+		errx(1, "%s", csvin_error(in));
+	col = csvin_column(in, "d0_rounded_m");
+	if (col < 0 && (col = csvin_require(in, "d0_m")) < 0)
+		errx(1, "%s (nor d0_rounded_m)", csvin_error(in));
+	r = csvin_next(in);
+	if (r < 0)
+		errx(1, "%s", csvin_error(in));
+	if (r == 0) {
+		csvin_fail(in, -1, "no data rows");
+		errx(1, "%s", csvin_error(in));
+	}
+	if (csvin_number(in, col, &d0) != 0)
+		errx(1, "%s", csvin_error(in));
+	if (!(d0 > 0.0)) {
+		csvin_fail(in, col, "must be greater than 0");
+		errx(1, "%s", csvin_error(in));
+	}
+	csvin_close(in);
+	return d0;
+}
+
+static void
+parse_double(const char *name, const char *arg, double lo, int lo_open,
+    double *out)
+{
+	char msg[CSVIO_ERRLEN];
+	int r;
+
+	if (lo_open)
+		r = opt_double_gt(name, arg, lo, HUGE_VAL, out, msg, sizeof(msg));
+	else
+		r = opt_double(name, arg, lo, HUGE_VAL, out, msg, sizeof(msg));
+	if (r != 0)
+		bad_option(msg);
+}
+
+/* Warns when the reference breaks one of the article's design limits. */
+static void
+check_limits(const struct gapref *g)
+{
+	double rate, acc, jerk;
+
+	gapref_maxima(g, &rate, &acc, &jerk);
+	if (rate > GAPREF_LIMIT_RATE)
+		warnx("warning: maximum gap rate %.4g m/s (%.4g km/h) exceeds "
+		    "the 5 km/h design limit", rate, rate * 3.6);
+	if (acc > GAPREF_LIMIT_ACC)
+		warnx("warning: maximum gap acceleration %.4g m/s^2 exceeds "
+		    "the 1.5 m/s^2 design limit", acc);
+	if (jerk > GAPREF_LIMIT_JERK)
+		warnx("warning: maximum gap jerk %.4g m/s^3 exceeds the "
+		    "0.9 m/s^3 design limit", jerk);
+}
+
+int
+main(int argc, char *argv[])
+{
+	const char *shape_arg = NULL, *process_arg = NULL, *d0_arg = NULL;
+	const char *hr_arg = NULL, *tm_arg = NULL, *amax_arg = NULL;
+	char msg[CSVIO_ERRLEN];
+	int shape = -1, process = -1, ch;
+	double d0 = GAPREF_D0, hr = GAPREF_TANH_HR, tm = 0, amax = GAPREF_EXP_AMAX;
+	double pre = GAPREF_HOLD, post = GAPREF_HOLD, dt = DEFAULT_DT;
+	double total, steps, t;
+	long precision = 17, i, n;
+	struct gapref g;
+	struct gapref_sample s;
+	enum gapref_status st;
+	struct csvout out;
+
+	opterr = 0;
+	while ((ch = getopt_long(argc, argv, ":", longopts, NULL)) != -1) {
+		switch (ch) {
+		case OPT_SHAPE:
+			if (opt_choice("--shape", optarg, shapes, &shape, msg,
+			    sizeof(msg)) != 0)
+				bad_option(msg);
+			shape_arg = optarg;
+			break;
+		case OPT_PROCESS:
+			if (opt_choice("--process", optarg, processes, &process,
+			    msg, sizeof(msg)) != 0)
+				bad_option(msg);
+			process_arg = optarg;
+			break;
+		case OPT_D0:
+			if (strcmp(optarg, "-") != 0)
+				parse_double("--d0", optarg, 0.0, 1, &d0);
+			d0_arg = optarg;
+			break;
+		case OPT_HR:
+			parse_double("--hr", optarg, 0.0, 1, &hr);
+			hr_arg = optarg;
+			break;
+		case OPT_TM:
+			parse_double("--tm", optarg, 0.0, 1, &tm);
+			tm_arg = optarg;
+			break;
+		case OPT_AMAX:
+			parse_double("--amax", optarg, 0.0, 1, &amax);
+			amax_arg = optarg;
+			break;
+		case OPT_PRE:
+			parse_double("--pre", optarg, 0.0, 0, &pre);
+			break;
+		case OPT_POST:
+			parse_double("--post", optarg, 0.0, 0, &post);
+			break;
+		case OPT_DT:
+			parse_double("--dt", optarg, 0.0, 1, &dt);
+			break;
+		case OPT_PRECISION:
+			if (opt_long("--precision", optarg, 1, 17, &precision,
+			    msg, sizeof(msg)) != 0)
+				bad_option(msg);
+			break;
+		case OPT_HELP:
+			fputs(USAGE, stdout);
+			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
+		case OPT_VERSION:
+			printf("gapref %s\n", DYNCOUPLE_VERSION);
+			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
+		case ':':
+			warnx("%s: missing value", argv[optind - 1]);
+			usage();
+			break;
+		default:
+			warnx("%s: unknown option", argv[optind - 1]);
+			usage();
+		}
+	}
+	if (optind < argc) {
+		warnx("%s: extra operand", argv[optind]);
+		usage();
+	}
+	if (shape_arg == NULL)
+		bad_option("--shape: missing (one of tanh, exp)");
+	if (process_arg == NULL)
+		bad_option("--process: missing (one of couple, decouple)");
+
+	if (shape == GAPREF_TANH) {
+		if (amax_arg != NULL) {
+			snprintf(msg, sizeof(msg), "--amax: only for --shape "
+			    "exp: '%s'", amax_arg);
+			bad_option(msg);
+		}
+		if (tm_arg == NULL)
+			tm = process == GAPREF_COUPLE ? GAPREF_TANH_TM_COUPLE :
+			    GAPREF_TANH_TM_DECOUPLE;
+		if (d0_arg != NULL && strcmp(d0_arg, "-") == 0)
+			d0 = read_d0();
+		st = gapref_init_tanh(&g, process, d0, hr, tm, pre, post);
+	} else {
+		if (hr_arg != NULL) {
+			snprintf(msg, sizeof(msg), "--hr: only for --shape "
+			    "tanh: '%s'", hr_arg);
+			bad_option(msg);
+		}
+		if (tm_arg != NULL && !(tm > 10.0)) {
+			snprintf(msg, sizeof(msg), "--tm: must be greater than "
+			    "10 for --shape exp (Eq 7: sigma = (0.5 tm - 5)/3 "
+			    "> 0): '%s'", tm_arg);
+			bad_option(msg);
+		}
+		if (d0_arg != NULL && amax_arg != NULL && tm_arg != NULL)
+			bad_option("--d0, --amax, --tm: give at most two with "
+			    "--shape exp (the third follows from the closure)");
+		if (d0_arg != NULL && strcmp(d0_arg, "-") == 0)
+			d0 = read_d0();
+		/* Two of (d0, amax, tm) fix the third: fill tm, then amax. */
+		if (tm_arg == NULL && (d0_arg == NULL || amax_arg == NULL))
+			tm = GAPREF_EXP_TM;
+		if (d0_arg == NULL) {
+			d0 = gapref_exp_d0(amax, tm);
+			warnx("exp: implied d0 %.6g m", d0);
+		} else if (amax_arg == NULL) {
+			amax = gapref_exp_amax(d0, tm);
+			warnx("exp: implied amax %.6g m/s^2", amax);
+		} else {
+			if (gapref_exp_tm(d0, amax, &tm) != GAPREF_OK) {
+				snprintf(msg, sizeof(msg), "--tm: no tm closes "
+				    "d0 %g m with amax %g m/s^2", d0, amax);
+				bad_option(msg);
+			}
+			warnx("exp: implied tm %.6g s", tm);
+		}
+		st = gapref_init_exp(&g, process, d0, amax, tm, pre, post);
+	}
+	if (st != GAPREF_OK)
+		errx(1, "cannot set up the reference: %s", gapref_strerror(st));
+	check_limits(&g);
+
+	total = gapref_duration(&g);
+	steps = total / dt;
+	if (steps > MAX_ROWS) {
+		snprintf(msg, sizeof(msg), "--dt: too small for a duration of "
+		    "%g s: '%g'", total, dt);
+		bad_option(msg);
+	}
+	/* Samples at i*dt, and the end of the last hold always included. */
+	n = (long)ceil(steps - 1e-9);
+	csvout_init(&out, 1, (int)precision);
+	write_or_die(&out, csvout_header(&out, columns, 5));
+	for (i = 0; i <= n; i++) {
+		t = i < n ? (double)i * dt : total;
+		if (i < n && t >= total)
+			continue;
+		gapref_eval(&g, t, &s);
+		write_or_die(&out, csvout_num(&out, t));
+		write_or_die(&out, csvout_num(&out, s.gap_m));
+		write_or_die(&out, csvout_num(&out, s.rate_mps));
+		write_or_die(&out, csvout_num(&out, s.acc_mps2));
+		write_or_die(&out, csvout_num(&out, s.jerk_mps3));
+		write_or_die(&out, csvout_end_row(&out));
+	}
+	write_or_die(&out, csvout_flush(&out));
+	return 0;
+}
