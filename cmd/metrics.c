@@ -1,0 +1,316 @@
+/*
+ * metrics: one summary row of a gapref or a trainsim stream
+ * (INTERFACES.md).  The kind of stream is told by its columns: a
+ * "coupled" column makes it a trainsim stream, otherwise it must be a
+ * gapref stream.
+ */
+#include <err.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "csvio.h"
+#include "jerk.h"
+#include "metrics.h"
+#include "opt.h"
+
+#define USAGE \
+	"usage: metrics [--label key=value]... [--jerk-cutoff hz] [--precision n]\n" \
+	"               [file]\n" \
+	"       metrics --help | --version\n"
+
+#define MAX_LABELS 64
+#define LABEL_LEN  256
+
+enum { OPT_LABEL = 256, OPT_CUTOFF, OPT_PRECISION, OPT_HELP, OPT_VERSION };
+
+static const struct option longopts[] = {
+	{ "label",       required_argument, NULL, OPT_LABEL },
+	{ "jerk-cutoff", required_argument, NULL, OPT_CUTOFF },
+	{ "precision",   required_argument, NULL, OPT_PRECISION },
+	{ "help",        no_argument,       NULL, OPT_HELP },
+	{ "version",     no_argument,       NULL, OPT_VERSION },
+	{ NULL, 0, NULL, 0 }
+};
+
+static const char *const gapref_columns[] = {
+	"max_gap_rate_mps", "max_gap_acc_mps2", "max_gap_jerk_mps3",
+};
+static const char *const trainsim_columns[] = {
+	"coupling_time_s", "decoupling_time_s", "max_end_coupler_force_N",
+	"max_acc_mps2", "max_jerk_mps3", "max_acc_10s_mps2",
+	"max_jerk_10s_mps3", "impacts", "max_impact_force_N",
+};
+#define NGAPREF   ((int)(sizeof(gapref_columns) / sizeof(gapref_columns[0])))
+#define NTRAINSIM ((int)(sizeof(trainsim_columns) / sizeof(trainsim_columns[0])))
+
+struct labels {
+	int n;
+	const char *key[MAX_LABELS];
+	const char *value[MAX_LABELS];
+	char buf[MAX_LABELS][LABEL_LEN];
+};
+
+static void
+usage(void)
+{
+	fputs(USAGE, stderr);
+	exit(2);
+}
+
+static void
+bad_option(const char *msg)
+{
+	warnx("%s", msg);
+	usage();
+}
+
+static void
+write_or_die(struct csvout *out, int status)
+{
+	if (status != 0)
+		errx(1, "%s", out->err[0] ? out->err : "write error");
+}
+
+static void
+die_in(struct csvin *in)
+{
+	errx(1, "%s", csvin_error(in));
+}
+
+static int
+is_metric_column(const char *name)
+{
+	int i;
+
+	for (i = 0; i < NGAPREF; i++)
+		if (strcmp(name, gapref_columns[i]) == 0)
+			return 1;
+	for (i = 0; i < NTRAINSIM; i++)
+		if (strcmp(name, trainsim_columns[i]) == 0)
+			return 1;
+	return 0;
+}
+
+static void
+add_label(struct labels *lb, const char *arg)
+{
+	char msg[CSVIO_ERRLEN];
+	int i;
+
+	if (lb->n == MAX_LABELS) {
+		snprintf(msg, sizeof(msg), "--label: more than %d labels: '%s'",
+		    MAX_LABELS, arg);
+		bad_option(msg);
+	}
+	if (opt_label("--label", arg, lb->buf[lb->n], LABEL_LEN,
+	    &lb->key[lb->n], &lb->value[lb->n], msg, sizeof(msg)) != 0)
+		bad_option(msg);
+	for (i = 0; i < lb->n; i++) {
+		if (strcmp(lb->key[i], lb->key[lb->n]) == 0) {
+			snprintf(msg, sizeof(msg), "--label: duplicate key: "
+			    "'%s'", arg);
+			bad_option(msg);
+		}
+	}
+	if (is_metric_column(lb->key[lb->n])) {
+		snprintf(msg, sizeof(msg), "--label: key is a metric's column: "
+		    "'%s'", arg);
+		bad_option(msg);
+	}
+	lb->n++;
+}
+
+/* Writes the header: the labels' keys, then the metrics' columns. */
+static void
+write_header(struct csvout *out, const struct labels *lb,
+    const char *const *cols, int ncols)
+{
+	const char *names[MAX_LABELS + NTRAINSIM];
+	int i;
+
+	for (i = 0; i < lb->n; i++)
+		names[i] = lb->key[i];
+	for (i = 0; i < ncols; i++)
+		names[lb->n + i] = cols[i];
+	write_or_die(out, csvout_header(out, names, lb->n + ncols));
+	for (i = 0; i < lb->n; i++)
+		write_or_die(out, csvout_str(out, lb->value[i]));
+}
+
+/* Reads the time column of the current row; it must increase. */
+static double
+read_time(struct csvin *in, int col, long row, double t_prev)
+{
+	double t;
+
+	if (csvin_number(in, col, &t) != 0)
+		die_in(in);
+	if (row > 0 && !(t > t_prev)) {
+		csvin_fail(in, col, "time does not increase");
+		die_in(in);
+	}
+	return t;
+}
+
+static void
+number(struct csvin *in, int col, double *v)
+{
+	if (csvin_number(in, col, v) != 0)
+		die_in(in);
+}
+
+static void
+no_rows(struct csvin *in)
+{
+	csvin_fail(in, -1, "no data rows");
+	die_in(in);
+}
+
+static void
+run_gapref(struct csvin *in, struct csvout *out, const struct labels *lb)
+{
+	struct metrics_gapref m;
+	int ct, cr, ca, cj, r;
+	double t = 0, rate, acc, jerk;
+
+	if ((ct = csvin_require(in, "t_s")) < 0 ||
+	    (cr = csvin_require(in, "gap_rate_mps")) < 0 ||
+	    (ca = csvin_require(in, "gap_acc_mps2")) < 0 ||
+	    (cj = csvin_require(in, "gap_jerk_mps3")) < 0)
+		errx(1, "%s (neither a gapref nor a trainsim stream)",
+		    csvin_error(in));
+	metrics_gapref_init(&m);
+	while ((r = csvin_next(in)) == 1) {
+		t = read_time(in, ct, m.rows, t);
+		number(in, cr, &rate);
+		number(in, ca, &acc);
+		number(in, cj, &jerk);
+		metrics_gapref_add(&m, rate, acc, jerk);
+	}
+	if (r < 0)
+		die_in(in);
+	if (m.rows == 0)
+		no_rows(in);
+	write_header(out, lb, gapref_columns, NGAPREF);
+	write_or_die(out, csvout_num(out, m.max_rate_mps));
+	write_or_die(out, csvout_num(out, m.max_acc_mps2));
+	write_or_die(out, csvout_num(out, m.max_jerk_mps3));
+	write_or_die(out, csvout_end_row(out));
+}
+
+static void
+num_or_blank(struct csvout *out, int has, double v)
+{
+	write_or_die(out, has ? csvout_num(out, v) : csvout_blank(out));
+}
+
+static void
+run_trainsim(struct csvin *in, struct csvout *out, const struct labels *lb,
+    double cutoff_hz)
+{
+	struct metrics_trainsim m;
+	int ct, cg, cc, cf, ca, r;
+	double t = 0, gap, coupled, force, acc;
+
+	if ((ct = csvin_require(in, "t_s")) < 0 ||
+	    (cg = csvin_require(in, "gap_m")) < 0 ||
+	    (cc = csvin_require(in, "coupled")) < 0 ||
+	    (cf = csvin_require(in, "end_coupler_force_N")) < 0 ||
+	    (ca = csvin_require(in, "f1_acc_mps2")) < 0)
+		errx(1, "%s (a trainsim stream needs it)", csvin_error(in));
+	metrics_trainsim_init(&m, cutoff_hz);
+	while ((r = csvin_next(in)) == 1) {
+		t = read_time(in, ct, m.rows, t);
+		number(in, cg, &gap);
+		number(in, cc, &coupled);
+		if (coupled != 0.0 && coupled != 1.0) {
+			csvin_fail(in, cc, "must be 0 or 1");
+			die_in(in);
+		}
+		number(in, cf, &force);
+		number(in, ca, &acc);
+		metrics_trainsim_add(&m, t, gap, coupled == 1.0, force, acc);
+	}
+	if (r < 0)
+		die_in(in);
+	if (m.rows == 0)
+		no_rows(in);
+	write_header(out, lb, trainsim_columns, NTRAINSIM);
+	num_or_blank(out, m.has_coupling, m.coupling_time_s);
+	num_or_blank(out, m.has_decoupling, m.decoupling_time_s);
+	write_or_die(out, csvout_num(out, m.max_force_N));
+	write_or_die(out, csvout_num(out, m.max_acc_mps2));
+	write_or_die(out, csvout_num(out, m.max_jerk_mps3));
+	num_or_blank(out, m.has_window, m.max_acc_10s_mps2);
+	num_or_blank(out, m.has_window, m.max_jerk_10s_mps3);
+	num_or_blank(out, m.has_decoupling, (double)m.impacts);
+	num_or_blank(out, m.has_decoupling, m.max_impact_force_N);
+	write_or_die(out, csvout_end_row(out));
+}
+
+int
+main(int argc, char *argv[])
+{
+	static struct labels lb;
+	char msg[CSVIO_ERRLEN];
+	double cutoff = JERK_CUTOFF_HZ;
+	long precision = 17;
+	struct csvin *in;
+	struct csvout out;
+	int ch;
+
+	opterr = 0;
+	while ((ch = getopt_long(argc, argv, ":", longopts, NULL)) != -1) {
+		switch (ch) {
+		case OPT_LABEL:
+			add_label(&lb, optarg);
+			break;
+		case OPT_CUTOFF:
+			if (opt_double_gt("--jerk-cutoff", optarg, 0.0, 1e9,
+			    &cutoff, msg, sizeof(msg)) != 0)
+				bad_option(msg);
+			break;
+		case OPT_PRECISION:
+			if (opt_long("--precision", optarg, 1, 17, &precision,
+			    msg, sizeof(msg)) != 0)
+				bad_option(msg);
+			break;
+		case OPT_HELP:
+			fputs(USAGE, stdout);
+			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
+		case OPT_VERSION:
+			printf("metrics %s\n", DYNCOUPLE_VERSION);
+			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
+		case ':':
+			warnx("%s: missing value", argv[optind - 1]);
+			usage();
+			break;
+		default:
+			warnx("%s: unknown option", argv[optind - 1]);
+			usage();
+		}
+	}
+	argc -= optind;
+	argv += optind;
+	if (argc > 1) {
+		warnx("%s: extra operand", argv[1]);
+		usage();
+	}
+
+	if ((in = csvin_open(argc == 1 ? argv[0] : "-", msg, sizeof(msg))) ==
+	    NULL)
+		errx(1, "%s", msg);
+	if (csvin_read_header(in) != 0)
+		die_in(in);
+	csvout_init(&out, 1, (int)precision);
+	if (csvin_column(in, "coupled") >= 0)
+		run_trainsim(in, &out, &lb, cutoff);
+	else
+		run_gapref(in, &out, &lb);
+	csvin_close(in);
+	write_or_die(&out, csvout_flush(&out));
+	return 0;
+}
