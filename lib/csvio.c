@@ -34,6 +34,7 @@ struct csvin {
 	unsigned char chunk[CHUNK];
 	size_t chunk_len, chunk_pos;
 	int eof, finished, first_read;
+	int last_cr;             /* the last byte fed was a CR */
 
 	long lines_done;         /* LF bytes fed so far */
 	long row_line;           /* line where the current record starts */
@@ -235,7 +236,7 @@ parse_record(struct csvin *in)
 
 	while (!in->row_ready) {
 		size_t start, end, fed;
-		int lf = 0;
+		int eol = 0;
 
 		if (in->finished)
 			return 0;
@@ -260,7 +261,13 @@ parse_record(struct csvin *in)
 		    in->chunk[end] != '\r')
 			end++;
 		if (end < in->chunk_len) {
-			lf = in->chunk[end] == '\n';
+			/* CR, LF and CRLF each end one line (libcsv ends a
+			 * record at a lone CR too); the LF of a CRLF comes
+			 * alone, right after its CR. */
+			if (in->chunk[end] == '\r')
+				eol = 1;
+			else
+				eol = !(end == start && in->last_cr);
 			end++;
 		}
 		fed = csv_parse(&in->parser, in->chunk + start, end - start,
@@ -273,7 +280,9 @@ parse_record(struct csvin *in)
 		in->chunk_pos = end;
 		if (in->bad)
 			goto bad;
-		if (lf)
+		if (end > start)
+			in->last_cr = in->chunk[end - 1] == '\r';
+		if (eol)
 			in->lines_done++;
 		/* A field still open in libcsv's buffer counts too. */
 		if (!in->row_ready && in->parser.entry_pos > CSVIO_MAX_FIELD) {
@@ -716,6 +725,9 @@ csvout_str(struct csvout *out, const char *s)
 	if (n > 0 && (s[0] == ' ' || s[n - 1] == ' ' || s[0] == '\t' ||
 	    s[n - 1] == '\t'))
 		quote = 1;
+	/* A leading byte-order mark would be skipped by a reader. */
+	if (n >= 3 && memcmp(s, "\xEF\xBB\xBF", 3) == 0)
+		quote = 1;
 	if (!quote)
 		return put(out, s, n);
 	if (room(out, n + q + 3) != 0)
@@ -764,6 +776,14 @@ csvout_end_row(struct csvout *out)
 		    out->col, out->ncols);
 		out->failed = 1;
 		return -1;
+	}
+	/* A row of one empty field would be a blank line, which readers
+	 * (libcsv too) skip: write it as "". */
+	if (out->col == 1 && out->len == out->row_start) {
+		if (room(out, 2) != 0)
+			return -1;
+		out->buf[out->len++] = '"';
+		out->buf[out->len++] = '"';
 	}
 	if (room(out, 1) != 0)
 		return -1;
