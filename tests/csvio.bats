@@ -46,7 +46,7 @@ setup() {
 }
 
 @test "csvio: numbers are strict: nan, inf, hex, trailing text, empty" {
-	for v in nan inf -inf 0x10 1.5abc 1e999 '1,5'; do
+	for v in nan inf -inf 0x10 1.5abc 1e999 '"1,5"'; do
 		run -1 "$CAT" -n < <(printf 'a\n%s\n' "$v")
 		assert_output --partial "<stdin>:2: a: "
 	done
