@@ -1,0 +1,57 @@
+/* ode: classical RK4, fixed step (see ode.h). */
+#include <stdlib.h>
+#include <string.h>
+
+#include "ode.h"
+
+int
+ode_rk4_init(struct ode_rk4 *s, size_t dim)
+{
+	double *block = calloc(5 * (dim ? dim : 1), sizeof *block);
+
+	memset(s, 0, sizeof *s);
+	if (block == NULL)
+		return -1;
+	s->dim = dim;
+	s->k1 = block;
+	s->k2 = block + dim;
+	s->k3 = block + 2 * dim;
+	s->k4 = block + 3 * dim;
+	s->ytmp = block + 4 * dim;
+	return 0;
+}
+
+void
+ode_rk4_free(struct ode_rk4 *s)
+{
+	free(s->k1);
+	memset(s, 0, sizeof *s);
+}
+
+int
+ode_rk4_step(struct ode_rk4 *s, const struct ode_system *sys, double t, double h,
+    double *y)
+{
+	size_t i, n = s->dim;
+	double *k1 = s->k1, *k2 = s->k2, *k3 = s->k3, *k4 = s->k4, *yt = s->ytmp;
+	double h2 = 0.5 * h, h6 = h / 6.0;
+	int rc;
+
+	if ((rc = sys->rhs(t, y, k1, sys->params)) != 0)
+		return rc;
+	for (i = 0; i < n; i++)
+		yt[i] = y[i] + h2 * k1[i];
+	if ((rc = sys->rhs(t + h2, yt, k2, sys->params)) != 0)
+		return rc;
+	for (i = 0; i < n; i++)
+		yt[i] = y[i] + h2 * k2[i];
+	if ((rc = sys->rhs(t + h2, yt, k3, sys->params)) != 0)
+		return rc;
+	for (i = 0; i < n; i++)
+		yt[i] = y[i] + h * k3[i];
+	if ((rc = sys->rhs(t + h, yt, k4, sys->params)) != 0)
+		return rc;
+	for (i = 0; i < n; i++)
+		y[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+	return 0;
+}

@@ -1,0 +1,264 @@
+/* sim: the scenario loop with discrete events between steps (see sim.h). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rngstream.h"
+#include "sim.h"
+
+/* Whole multiple K of DT in PERIOD, or 0 when PERIOD is not one. */
+static long
+whole_steps(double period, double dt)
+{
+	double k = floor(period / dt + 0.5);
+
+	if (k < 1.0 || fabs(k * dt - period) > 1e-9 * period)
+		return 0;
+	return (long)k;
+}
+
+void
+sim_free(struct sim *s)
+{
+	train_free(&s->train);
+	irregularity_free(&s->irr);
+	ode_rk4_free(&s->rk);
+	consist_free(&s->consist);
+	free(s->y);
+	free(s->dydt);
+	s->y = s->dydt = NULL;
+}
+
+int
+sim_init(struct sim *s, const struct model_params *p, const struct consist *consist,
+    const struct track *track, const struct sim_config *cfg, char *err, size_t errlen)
+{
+	double len = 0.0, x_lo, x_hi, hold[2], fa[2];
+	int i, split;
+
+	memset(s, 0, sizeof *s);
+	s->cfg = *cfg;
+	s->p = *p;
+	s->track = track;
+	if (params_check(p, err, errlen) < 0)
+		return -1;
+	s->steps_per_control = whole_steps(p->control_period_s, cfg->dt_s);
+	s->steps_per_sample = whole_steps(1.0 / cfg->rate_hz, cfg->dt_s);
+	if (s->steps_per_control == 0) {
+		snprintf(err, errlen, "the control period %.17g s is not a whole multiple "
+		    "of the time step %.17g s", p->control_period_s, cfg->dt_s);
+		return -1;
+	}
+	if (s->steps_per_sample == 0) {
+		snprintf(err, errlen, "the output period 1/%.17g s is not a whole multiple "
+		    "of the time step %.17g s", cfg->rate_hz, cfg->dt_s);
+		return -1;
+	}
+	s->nsteps = (long)floor(cfg->duration_s / cfg->dt_s + 0.5);
+
+	if ((cfg->two_trains ? consist_double(&s->consist, consist) :
+	    consist_repeat(&s->consist, consist, consist->n)) < 0) {
+		snprintf(err, errlen, "out of memory");
+		return -1;
+	}
+	split = cfg->two_trains ? consist->n : s->consist.n;
+	for (i = 0; i < s->consist.n; i++)
+		len += p->vehicle[s->consist.type[i]].length_m;
+	if (cfg->two_trains && cfg->gap_m > 0.0)
+		len += cfg->gap_m;
+
+	/* The stretch the run covers: the rear of the train at t = 0 to where
+	 * the front can be at the end (10 % above the speed, plus 100 m). */
+	x_lo = cfg->start_m - len - 10.0;
+	x_hi = cfg->start_m + 1.1 * cfg->speed_mps * cfg->duration_s + 100.0;
+	if (x_lo < track_start_m(track)) {
+		snprintf(err, errlen, "track starts at %.17g m; the train at t = 0 needs "
+		    "it from %.17g m (start %.17g m minus its length)", track_start_m(track),
+		    x_lo, cfg->start_m);
+		goto fail;
+	}
+	if (x_hi > track_end_m(track)) {
+		snprintf(err, errlen, "track ends at %.17g m; the run needs it up to %.17g m "
+		    "(start + 1.1*speed*duration + 100 m): track shorter than the run",
+		    track_end_m(track), x_hi);
+		goto fail;
+	}
+	if (irregularity_build(&s->irr, &p->irr, x_lo, x_hi, cfg->irregularity_seed,
+	    cfg->irregularity, err, errlen) < 0)
+		goto fail;
+	if (train_init(&s->train, cfg->model, p, &s->consist, split, track, &s->irr,
+	    err, errlen) < 0)
+		goto fail;
+	if (cfg->two_trains && cfg->gap_m > 0.0)
+		s->train.end_mode = TRAIN_COUPLER_COMPRESSION_ONLY;
+	if (ode_rk4_init(&s->rk, s->train.dim) < 0 ||
+	    (s->y = calloc(s->train.dim, sizeof *s->y)) == NULL ||
+	    (s->dydt = calloc(s->train.dim, sizeof *s->dydt)) == NULL) {
+		snprintf(err, errlen, "out of memory");
+		goto fail;
+	}
+	s->sys.rhs = train_rhs;
+	s->sys.dim = s->train.dim;
+	s->sys.params = &s->train;
+
+	/* Preset: the force that holds the speed (coupled: shared evenly by
+	 * the two trains, which both apply the leader's command). */
+	train_hold_force(&s->train, cfg->speed_mps, cfg->start_m,
+	    cfg->gap_m > 0.0 ? cfg->gap_m : 0.0, hold);
+	if (cfg->coast)
+		fa[0] = fa[1] = 0.0;
+	else if (s->train.ntrains == 2 && s->train.end_mode == TRAIN_COUPLER_LATCHED)
+		fa[0] = fa[1] = 0.5 * (hold[0] + hold[1]);
+	else {
+		fa[0] = hold[0];
+		fa[1] = hold[1];
+	}
+	s->leader_command_N = fa[0];
+	s->follower_command_N = s->train.ntrains == 2 ? fa[0] : 0.0;
+	if (s->train.ntrains == 2 && s->train.end_mode != TRAIN_COUPLER_LATCHED)
+		fa[1] = fa[0];      /* the follower copies the leader until a hook says otherwise */
+	s->train.u_N[0] = fa[0];
+	s->train.u_N[1] = fa[1];
+	ato_init(&s->ato, &p->ato, cfg->speed_mps, fa[0] / s->train.mass_kg[0]);
+	if (train_equilibrium(&s->train, s->y, cfg->speed_mps, cfg->start_m,
+	    cfg->gap_m, fa, err, errlen) < 0)
+		goto fail;
+	if (train_check(&s->train, s->y, err, errlen) < 0)
+		goto fail;
+	return 0;
+fail:
+	sim_free(s);
+	return -1;
+}
+
+void
+sim_set_hooks(struct sim *s, const struct sim_hooks *h)
+{
+	s->hooks = *h;
+}
+
+void
+sim_set_end_coupler_mode(struct sim *s, int mode)
+{
+	s->train.end_mode = mode;
+}
+
+double
+sim_gap(const struct sim *s)
+{
+	if (s->train.end_coupler < 0)
+		return NAN;
+	return train_coupler_deflection(&s->train, s->y, s->train.end_coupler);
+}
+
+double
+sim_end_coupler_force(const struct sim *s)
+{
+	if (s->train.end_coupler < 0)
+		return 0.0;
+	return train_coupler_force(&s->train, s->y, s->train.end_coupler);
+}
+
+void
+sim_observe(struct sim *s, struct sim_observation *o, int full)
+{
+	const struct train *tr = &s->train;
+	int last = tr->split - 1;
+
+	if (full)
+		train_rhs(s->t_s, s->y, s->dydt, &s->train);
+	o->t_s = s->t_s;
+	o->gap_m = sim_gap(s);
+	o->end_coupler_force_N = sim_end_coupler_force(s);
+	o->end_mode = tr->end_mode;
+	o->leader_rear_x_m = train_rear_face_m(tr, s->y, last);
+	o->leader_v_mps = train_car_v(tr, s->y, 0);
+	o->leader_acc_mps2 = full ? train_car_acc(tr, s->dydt, 0) : NAN;
+	o->leader_command_N = s->leader_command_N;
+	o->leader_applied_N = train_applied_tb(tr, s->y, 0);
+	o->leader_mass_kg = tr->mass_kg[0];
+	if (tr->ntrains == 2) {
+		o->follower_front_x_m = train_front_face_m(tr, s->y, tr->split);
+		o->follower_v_mps = train_car_v(tr, s->y, tr->split);
+		o->follower_acc_mps2 = full ? train_car_acc(tr, s->dydt, tr->split) : NAN;
+		o->follower_command_N = s->follower_command_N;
+		o->follower_applied_N = train_applied_tb(tr, s->y, 1);
+		o->follower_mass_kg = tr->mass_kg[1];
+	} else {
+		o->follower_front_x_m = o->follower_v_mps = o->follower_acc_mps2 = NAN;
+		o->follower_command_N = o->follower_applied_N = NAN;
+		o->follower_mass_kg = NAN;
+	}
+}
+
+/* The controllers' update at a control instant. */
+static void
+sim_control(struct sim *s)
+{
+	struct sim_observation obs;
+	double dtc = s->steps_per_control * s->cfg.dt_s;
+
+	if (s->cfg.coast) {
+		s->leader_command_N = s->follower_command_N = 0.0;
+	} else {
+		double a = ato_update(&s->ato, train_car_v(&s->train, s->y, 0), dtc);
+
+		s->leader_command_N = a * s->train.mass_kg[0];
+		s->follower_command_N = s->leader_command_N;
+		if (s->train.ntrains == 2 && s->hooks.follower_command) {
+			sim_observe(s, &obs, 1);
+			s->follower_command_N = s->hooks.follower_command(s->hooks.ctx, &obs);
+		}
+	}
+	s->train.u_N[0] = s->leader_command_N;
+	s->train.u_N[1] = s->follower_command_N;
+}
+
+int
+sim_step(struct sim *s, char *err, size_t errlen)
+{
+	if (s->step > 0 && s->step % s->steps_per_control == 0)
+		sim_control(s);
+	ode_rk4_step(&s->rk, &s->sys, s->t_s, s->cfg.dt_s, s->y);
+	s->step++;
+	s->t_s = s->step * s->cfg.dt_s;
+	if (train_check(&s->train, s->y, err, errlen) < 0) {
+		char msg[512];
+
+		snprintf(msg, sizeof msg, "%s", err);
+		snprintf(err, errlen, "t = %.6f s: %s", s->t_s, msg);
+		return -1;
+	}
+	return 0;
+}
+
+int
+sim_run(struct sim *s, int (*sample)(void *ctx, struct sim *s), void *ctx,
+    char *err, size_t errlen)
+{
+	int rc;
+
+	if (sample) {
+		train_rhs(s->t_s, s->y, s->dydt, &s->train);
+		if ((rc = sample(ctx, s)) != 0)
+			return rc;
+	}
+	while (s->step < s->nsteps) {
+		if (sim_step(s, err, errlen) < 0)
+			return -1;
+		if (s->hooks.after_step) {
+			struct sim_observation obs;
+
+			sim_observe(s, &obs, 0);
+			if ((rc = s->hooks.after_step(s->hooks.ctx, s, &obs)) != 0)
+				return rc;
+		}
+		if (sample && s->step % s->steps_per_sample == 0) {
+			train_rhs(s->t_s, s->y, s->dydt, &s->train);
+			if ((rc = sample(ctx, s)) != 0)
+				return rc;
+		}
+	}
+	return 0;
+}

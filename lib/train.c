@@ -1,0 +1,697 @@
+/* train: the 2D multibody and the lumped train models (see train.h). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "draftgear.h"
+#include "resistance.h"
+#include "traction.h"
+#include "train.h"
+#include "wheelrail.h"
+
+/* Velocity floor in the creepage's denominator (the model is for running trains). */
+#define TRAIN_VMIN_MPS 0.5
+
+static double *
+dalloc(size_t n, int *fail)
+{
+	double *p = calloc(n ? n : 1, sizeof *p);
+
+	if (!p)
+		*fail = 1;
+	return p;
+}
+
+void
+train_free(struct train *tr)
+{
+	double **arrays[] = { &tr->motor, &tr->m_car, &tr->inv_m_eff, &tr->aero,
+	    &tr->half_len, &tr->h_coupler_b, &tr->mb, &tr->inv_mb, &tr->inv_ib,
+	    &tr->half_spacing, &tr->half_wheelbase, &tr->h_sec_b, &tr->h_sec_f,
+	    &tr->h_prim_f, &tr->ps, &tr->ksz, &tr->csz, &tr->ksx, &tr->csx, &tr->pp,
+	    &tr->kpz, &tr->cpz, &tr->kpx, &tr->cpx, &tr->mf, &tr->inv_mf, &tr->inv_if,
+	    &tr->mw, &tr->inv_mw, &tr->inv_jw, &tr->r, &tr->delta0, &tr->s_tb_car,
+	    &tr->s_sin_b, &tr->s_cos_b, &tr->s_curve };
+	size_t i;
+
+	for (i = 0; i < sizeof arrays / sizeof arrays[0]; i++) {
+		free(*arrays[i]);
+		*arrays[i] = NULL;
+	}
+	free(tr->type);
+	free(tr->train_of);
+	tr->type = tr->train_of = NULL;
+}
+
+int
+train_init(struct train *tr, int model, const struct model_params *p,
+    const struct consist *c, int split, const struct track *track,
+    const struct irregularity *irr, char *err, size_t errlen)
+{
+	int n = c->n, i, k, fail = 0;
+	size_t nn = (size_t)n;
+
+	memset(tr, 0, sizeof *tr);
+	if (n < 1 || split < 1 || split > n) {
+		snprintf(err, errlen, "train: bad consist or split");
+		return -1;
+	}
+	tr->model = model;
+	tr->n = n;
+	tr->split = split;
+	tr->ntrains = split < n ? 2 : 1;
+	tr->end_coupler = split < n ? split - 1 : -1;
+	tr->end_mode = TRAIN_COUPLER_LATCHED;
+	tr->track = track;
+	tr->irr = irr;
+	tr->g = p->g_mps2;
+	tr->tau = p->tb_lag_tau_s;
+	tr->res = p->res;
+	tr->tb[0] = p->vehicle[0].tb;
+	tr->tb[1] = p->vehicle[1].tb;
+	wheelrail_coef_init(&tr->wr, &p->wr);
+	draftgear_coef_init(&tr->dg, &p->dg);
+	for (k = 0; k < PARAMS_NTYPES; k++)
+		vehicle_statics(&p->vehicle[k], p->wr.hertz_c, p->g_mps2, &tr->statics[k]);
+
+	tr->type = calloc(nn, sizeof *tr->type);
+	tr->train_of = calloc(nn, sizeof *tr->train_of);
+	if (!tr->type || !tr->train_of)
+		fail = 1;
+#define A(f, m) tr->f = dalloc((m) * nn, &fail)
+	A(motor, 1); A(m_car, 1); A(inv_m_eff, 1); A(aero, 1); A(half_len, 1);
+	A(h_coupler_b, 1); A(mb, 1); A(inv_mb, 1); A(inv_ib, 1); A(half_spacing, 1);
+	A(half_wheelbase, 1); A(h_sec_b, 1); A(h_sec_f, 1); A(h_prim_f, 1);
+	A(ps, 1); A(ksz, 1); A(csz, 1); A(ksx, 1); A(csx, 1); A(pp, 1); A(kpz, 1);
+	A(cpz, 1); A(kpx, 1); A(cpx, 1); A(mf, 1); A(inv_mf, 1); A(inv_if, 1);
+	A(mw, 4); A(inv_mw, 4); A(inv_jw, 4); A(r, 4); A(delta0, 4);
+	A(s_tb_car, 1); A(s_sin_b, 1); A(s_cos_b, 1); A(s_curve, 1);
+#undef A
+	if (fail) {
+		train_free(tr);
+		snprintf(err, errlen, "train: out of memory");
+		return -1;
+	}
+	for (i = 0; i < n; i++) {
+		const struct vehicle_params *v = &p->vehicle[c->type[i]];
+		const struct vehicle_statics *s = &tr->statics[c->type[i]];
+		int tk = i < split ? 0 : 1;
+
+		tr->type[i] = c->type[i];
+		tr->train_of[i] = tk;
+		tr->motor[i] = c->type[i] == PARAMS_MOTOR ? 1.0 : 0.0;
+		tr->nmotor[tk] += c->type[i] == PARAMS_MOTOR;
+		tr->mass_kg[tk] += s->mass_kg;
+		tr->m_car[i] = s->mass_kg;
+		tr->inv_m_eff[i] = 1.0 / (s->mass_kg + s->rotary_mass_kg);
+		tr->aero[i] = c->aero_Ns2pm2[i];
+		tr->half_len[i] = 0.5 * v->length_m;
+		tr->h_coupler_b[i] = v->coupler_height_m - v->body_cog_height_m;
+		tr->mb[i] = v->body_mass_kg;
+		tr->inv_mb[i] = 1.0 / v->body_mass_kg;
+		tr->inv_ib[i] = 1.0 / v->body_pitch_inertia_kgm2;
+		tr->half_spacing[i] = 0.5 * v->bogie_spacing_m;
+		tr->half_wheelbase[i] = 0.5 * v->wheelbase_m;
+		tr->h_sec_b[i] = v->secondary_long_height_m - v->body_cog_height_m;
+		tr->h_sec_f[i] = v->secondary_long_height_m - v->frame_cog_height_m;
+		tr->h_prim_f[i] = v->primary_height_m - v->frame_cog_height_m;
+		tr->ps[i] = s->secondary_preload_N;
+		tr->ksz[i] = v->secondary_vert_k_Npm;
+		tr->csz[i] = v->secondary_vert_c_Nspm;
+		tr->ksx[i] = v->secondary_long_k_Npm;
+		tr->csx[i] = v->secondary_long_c_Nspm;
+		tr->pp[i] = s->primary_preload_N;
+		tr->kpz[i] = v->primary_vert_k_Npm;
+		tr->cpz[i] = v->primary_vert_c_Nspm;
+		tr->kpx[i] = v->primary_long_k_Npm;
+		tr->cpx[i] = v->primary_long_c_Nspm;
+		tr->mf[i] = v->frame_mass_kg;
+		tr->inv_mf[i] = 1.0 / v->frame_mass_kg;
+		tr->inv_if[i] = 1.0 / v->frame_pitch_inertia_kgm2;
+		for (k = 0; k < 4; k++) {
+			size_t w = 4 * (size_t)i + (size_t)k;
+
+			tr->mw[w] = v->wheelset_mass_kg;
+			tr->inv_mw[w] = 1.0 / v->wheelset_mass_kg;
+			tr->inv_jw[w] = 1.0 / v->wheelset_spin_inertia_kgm2;
+			tr->r[w] = v->wheel_radius_m;
+			tr->delta0[w] = s->hertz_defl_m;
+		}
+	}
+	if (tr->nmotor[0] == 0 || (tr->ntrains == 2 && tr->nmotor[1] == 0)) {
+		train_free(tr);
+		snprintf(err, errlen, "consist: every train needs at least one motor car");
+		return -1;
+	}
+	if (model == TRAIN_MODEL_2D) {
+		tr->o_bx = 0;
+		tr->o_bz = nn;
+		tr->o_bth = 2 * nn;
+		tr->o_fx = 3 * nn;
+		tr->o_fz = 5 * nn;
+		tr->o_fth = 7 * nn;
+		tr->o_wx = 9 * nn;
+		tr->o_wz = 13 * nn;
+		tr->o_v = 17 * nn;
+		tr->o_om = tr->o_v + 17 * nn;
+		tr->o_fa = tr->o_om + 4 * nn;
+	} else {
+		tr->o_bx = 0;
+		tr->o_v = nn;
+		tr->o_fa = 2 * nn;
+	}
+	tr->dim = tr->o_fa + 2;
+	return 0;
+}
+
+/* Applied T/B force of every car from the lag states (fills s_tb_car). */
+static void
+train_tb_cars(const struct train *tr, const double *y, double *out)
+{
+	const double *v = y + tr->o_v;   /* body (lumped: car) speeds */
+	double share[2];
+	int i;
+
+	share[0] = y[tr->o_fa] / tr->nmotor[0];
+	share[1] = tr->ntrains == 2 ? y[tr->o_fa + 1] / tr->nmotor[1] : 0.0;
+	for (i = 0; i < tr->n; i++)
+		out[i] = tr->motor[i] *
+		    traction_saturate_N(&tr->tb[tr->type[i]], share[tr->train_of[i]], v[i]);
+}
+
+/* Coupler force (tension positive) from face distance E and its rate DE. */
+static inline double
+coupler_force(const struct train *tr, int c, double e, double de)
+{
+	double f = draftgear_pair_force(&tr->dg, e, de);
+
+	if (c == tr->end_coupler && tr->end_mode == TRAIN_COUPLER_COMPRESSION_ONLY)
+		f = e < 0.0 ? (f < 0.0 ? f : 0.0) : 0.0;
+	return f;
+}
+
+static int
+rhs_lumped(const struct train *tr, const double *y, double *dydt)
+{
+	int n = tr->n, i;
+	const double *x = y, *v = y + tr->o_v;
+	double *dx = dydt, *dv = dydt + tr->o_v;
+	double *tb = tr->s_tb_car;
+
+	train_tb_cars(tr, y, tb);
+	for (i = 0; i < n; i++) {
+		size_t row = track_row(tr->track, x[i]);
+		double m = tr->m_car[i];
+
+		dx[i] = v[i];
+		dv[i] = tb[i] - resistance_running_N(&tr->res, m, tr->aero[i], v[i]) -
+		    m * tr->g * (tr->track->sin_slope[row] + tr->track->curve_per_weight[row]);
+	}
+	for (i = 0; i + 1 < n; i++) {
+		double e = (x[i] - tr->half_len[i]) - (x[i + 1] + tr->half_len[i + 1]);
+		double f = coupler_force(tr, i, e, v[i] - v[i + 1]);
+
+		dv[i] -= f;
+		dv[i + 1] += f;
+	}
+	for (i = 0; i < n; i++)
+		dv[i] *= tr->inv_m_eff[i];
+	return 0;
+}
+
+static int
+rhs_2d(const struct train *tr, const double *y, double *dydt)
+{
+	const size_t n = (size_t)tr->n, nw = 4 * n;
+	const struct track *trk = tr->track;
+	const double g = tr->g;
+	const double *q = y, *v = y + tr->o_v;
+	const double *bx = q + tr->o_bx, *bz = q + tr->o_bz, *bth = q + tr->o_bth;
+	const double *fx = q + tr->o_fx, *fz = q + tr->o_fz, *fth = q + tr->o_fth;
+	const double *wx = q + tr->o_wx, *wz = q + tr->o_wz;
+	const double *vbx = v + tr->o_bx, *vbz = v + tr->o_bz, *vbth = v + tr->o_bth;
+	const double *vfx = v + tr->o_fx, *vfz = v + tr->o_fz, *vfth = v + tr->o_fth;
+	const double *vwx = v + tr->o_wx, *vwz = v + tr->o_wz;
+	const double *om = y + tr->o_om;
+	double *a = dydt + tr->o_v;     /* forces first, accelerations at the end */
+	double *Fbx = a + tr->o_bx, *Fbz = a + tr->o_bz, *Mb = a + tr->o_bth;
+	double *Ffx = a + tr->o_fx, *Ffz = a + tr->o_fz, *Mf = a + tr->o_fth;
+	double *Fwx = a + tr->o_wx, *Fwz = a + tr->o_wz, *dom = dydt + tr->o_om;
+	double *tb = tr->s_tb_car;
+	size_t i, k;
+
+	/* Kinematics: the positions' derivatives are the velocities. */
+	memcpy(dydt, v, 17 * n * sizeof *dydt);
+	train_tb_cars(tr, y, tb);
+
+	/*
+	 * Wheel-rail contact, one wheelset at a time (branch-free): Hertz
+	 * normal force, Polach creep force, spin J*omega' = T - r*F_x with the
+	 * car's T/B force shared by its four axles (T = F_car*r/4).
+	 */
+	for (k = 0; k < nw; k++) {
+		size_t row = track_row(trk, wx[k]);
+		double eta = irregularity_at(tr->irr, wx[k]);
+		double sq, nrm, fc, vden = vwx[k] > TRAIN_VMIN_MPS ? vwx[k] : TRAIN_VMIN_MPS;
+		double w = g * tr->mw[k];
+
+		nrm = wheelrail_normal(&tr->wr, tr->delta0[k] + eta - wz[k], &sq);
+		fc = wheelrail_creep(&tr->wr, nrm, sq, vden, om[k] * tr->r[k]);
+		Fwx[k] = fc - w * trk->sin_slope[row];
+		Fwz[k] = nrm - w * trk->cos_slope[row];
+		dom[k] = (0.25 * tb[k >> 2] * tr->r[k] - tr->r[k] * fc) * tr->inv_jw[k];
+	}
+
+	for (i = 0; i < n; i++) {
+		size_t rb = track_row(trk, bx[i]);
+		double hs_b = tr->h_sec_b[i], hs_f = tr->h_sec_f[i], hp_f = tr->h_prim_f[i];
+		double as = tr->half_spacing[i], bw = tr->half_wheelbase[i];
+		double wb = g * tr->mb[i], wf = g * tr->mf[i];
+		double fbx, fbz, mb = 0.0;
+		int j, l;
+
+		/* Body: gravity, running and curving resistance (on the body). */
+		fbx = -wb * trk->sin_slope[rb] -
+		    resistance_running_N(&tr->res, tr->m_car[i], tr->aero[i], vbx[i]) -
+		    tr->m_car[i] * g * trk->curve_per_weight[rb];
+		fbz = -wb * trk->cos_slope[rb];
+		for (j = 0; j < 2; j++) {
+			size_t f = 2 * i + (size_t)j;
+			size_t rf = track_row(trk, fx[f]);
+			double s = j == 0 ? 1.0 : -1.0;
+			double dz, ddz, e, de, fsz, fsx, ffx, ffz, mf;
+
+			/* Secondary vertical: frame centre to the body at +-half spacing. */
+			dz = fz[f] - (bz[i] + s * as * bth[i]);
+			ddz = vfz[f] - (vbz[i] + s * as * vbth[i]);
+			fsz = tr->ps[i] + tr->ksz[i] * dz + tr->csz[i] * ddz;
+			/* Secondary longitudinal at its height on both bodies. */
+			e = (fx[f] - hs_f * fth[f]) - (bx[i] - hs_b * bth[i]) - s * as;
+			de = (vfx[f] - hs_f * vfth[f]) - (vbx[i] - hs_b * vbth[i]);
+			fsx = tr->ksx[i] * e + tr->csx[i] * de;
+			fbz += fsz;
+			fbx += fsx;
+			mb += s * as * fsz - hs_b * fsx;
+			ffx = -fsx - wf * trk->sin_slope[rf];
+			ffz = -fsz - wf * trk->cos_slope[rf];
+			mf = hs_f * fsx;
+			for (l = 0; l < 2; l++) {
+				size_t w = 2 * f + (size_t)l;
+				double sl = l == 0 ? 1.0 : -1.0;
+				double fpz, fpx;
+
+				/* Primary vertical and longitudinal, axle to frame at +-half wheelbase. */
+				dz = wz[w] - (fz[f] + sl * bw * fth[f]);
+				ddz = vwz[w] - (vfz[f] + sl * bw * vfth[f]);
+				fpz = tr->pp[i] + tr->kpz[i] * dz + tr->cpz[i] * ddz;
+				e = wx[w] - (fx[f] - hp_f * fth[f]) - sl * bw;
+				de = vwx[w] - (vfx[f] - hp_f * vfth[f]);
+				fpx = tr->kpx[i] * e + tr->cpx[i] * de;
+				ffz += fpz;
+				ffx += fpx;
+				mf += sl * bw * fpz - hp_f * fpx;
+				Fwz[w] -= fpz;
+				Fwx[w] -= fpx;
+			}
+			Ffx[f] = ffx;
+			Ffz[f] = ffz;
+			Mf[f] = mf;
+		}
+		Fbx[i] = fbx;
+		Fbz[i] = fbz;
+		Mb[i] = mb;
+	}
+
+	/* Couplers: faces at +-half length, coupler height; moment -h_P*F_x. */
+	for (i = 0; i + 1 < n; i++) {
+		double hc0 = tr->h_coupler_b[i], hc1 = tr->h_coupler_b[i + 1];
+		double e = (bx[i] - tr->half_len[i] - hc0 * bth[i]) -
+		    (bx[i + 1] + tr->half_len[i + 1] - hc1 * bth[i + 1]);
+		double de = (vbx[i] - hc0 * vbth[i]) - (vbx[i + 1] - hc1 * vbth[i + 1]);
+		double f = coupler_force(tr, (int)i, e, de);
+
+		Fbx[i] -= f;
+		Mb[i] += hc0 * f;
+		Fbx[i + 1] += f;
+		Mb[i + 1] -= hc1 * f;
+	}
+
+	/* Newton: forces to accelerations. */
+	for (i = 0; i < n; i++) {
+		Fbx[i] *= tr->inv_mb[i];
+		Fbz[i] *= tr->inv_mb[i];
+		Mb[i] *= tr->inv_ib[i];
+	}
+	for (i = 0; i < 2 * n; i++) {
+		Ffx[i] *= tr->inv_mf[i >> 1];
+		Ffz[i] *= tr->inv_mf[i >> 1];
+		Mf[i] *= tr->inv_if[i >> 1];
+	}
+	for (k = 0; k < nw; k++) {
+		Fwx[k] *= tr->inv_mw[k];
+		Fwz[k] *= tr->inv_mw[k];
+	}
+	return 0;
+}
+
+int
+train_rhs(double t, const double *y, double *dydt, void *ctx)
+{
+	const struct train *tr = ctx;
+	int k;
+
+	(void)t;
+	if (tr->model == TRAIN_MODEL_2D)
+		rhs_2d(tr, y, dydt);
+	else
+		rhs_lumped(tr, y, dydt);
+	/* Actuation lag of each train's T/B force (Eq 1). */
+	for (k = 0; k < 2; k++)
+		dydt[tr->o_fa + (size_t)k] = k < tr->ntrains ?
+		    traction_lag_rate(tr->tau, tr->u_N[k], y[tr->o_fa + (size_t)k]) : 0.0;
+	return 0;
+}
+
+/* Resistance + gradient + curving force of car I at position X, speed V. */
+static double
+car_drag_N(const struct train *tr, int i, double x, double v)
+{
+	size_t row = track_row(tr->track, x);
+
+	return resistance_running_N(&tr->res, tr->m_car[i], tr->aero[i], v) +
+	    tr->m_car[i] * tr->g * (tr->track->sin_slope[row] +
+	    tr->track->curve_per_weight[row]);
+}
+
+/* Nominal body centres: car 1's front face at X_FRONT, deflections E[c]. */
+static void
+layout(const struct train *tr, double x_front_m, const double *e, double *xb)
+{
+	int i;
+
+	xb[0] = x_front_m - tr->half_len[0];
+	for (i = 1; i < tr->n; i++)
+		xb[i] = xb[i - 1] - tr->half_len[i - 1] - e[i - 1] - tr->half_len[i];
+}
+
+void
+train_hold_force(const struct train *tr, double v_mps, double x_front_m,
+    double gap_m, double out_N[2])
+{
+	double xb_prev = 0.0;
+	int i;
+
+	out_N[0] = out_N[1] = 0.0;
+	for (i = 0; i < tr->n; i++) {
+		double e = i == tr->split ? gap_m : 0.0;
+		double xb = i == 0 ? x_front_m - tr->half_len[0] :
+		    xb_prev - tr->half_len[i - 1] - e - tr->half_len[i];
+
+		out_N[tr->train_of[i]] += car_drag_N(tr, i, xb, v_mps);
+		xb_prev = xb;
+	}
+}
+
+int
+train_equilibrium(struct train *tr, double *y, double v_mps, double x_front_m,
+    double gap_m, const double fa_N[2], char *err, size_t errlen)
+{
+	int n = tr->n, i, k, seg0, open = tr->end_coupler >= 0 &&
+	    tr->end_mode == TRAIN_COUPLER_COMPRESSION_ONLY;
+	double *e = tr->s_sin_b, *xb = tr->s_cos_b, *fc = tr->s_curve, *tb = tr->s_tb_car;
+	double acc[2] = { 0.0, 0.0 };
+
+	if (open && !(gap_m > 0.0)) {
+		snprintf(err, errlen, "an open end coupler needs a positive gap (got %.17g m)",
+		    gap_m);
+		return -1;
+	}
+	memset(y, 0, tr->dim * sizeof *y);
+	y[tr->o_fa] = fa_N[0];
+	y[tr->o_fa + 1] = tr->ntrains == 2 ? fa_N[1] : 0.0;
+	for (i = 0; i < n; i++)
+		y[tr->o_v + (size_t)i] = v_mps;     /* body speeds, for the envelopes */
+	train_tb_cars(tr, y, tb);
+
+	/* Layout at nominal spacing for the track look-ups. */
+	for (i = 0; i + 1 < n; i++)
+		e[i] = i == tr->end_coupler && open ? gap_m : 0.0;
+	layout(tr, x_front_m, e, xb);
+
+	/* Common acceleration of each part moving as one (split at an open coupler). */
+	for (seg0 = 0; seg0 < n;) {
+		int seg1 = open && seg0 < tr->split ? tr->split : n;
+		double f = 0.0, m = 0.0, a;
+
+		for (i = seg0; i < seg1; i++) {
+			f += tb[i] - car_drag_N(tr, i, xb[i], v_mps);
+			m += 1.0 / tr->inv_m_eff[i];
+		}
+		a = f / m;
+		for (i = seg0; i < seg1; i++)
+			fc[i] = a;          /* acceleration of car i, for now */
+		seg0 = seg1;
+	}
+	acc[0] = fc[0];
+	acc[1] = fc[n - 1];
+	(void)acc;
+
+	/* Coupler forces down the chain: F_c = F_{c-1} + F_ext,i - m_eff,i*a. */
+	{
+		double fprev = 0.0;
+
+		for (i = 0; i < n; i++) {
+			double a = fc[i];
+			double fnext = fprev + tb[i] - car_drag_N(tr, i, xb[i], v_mps) -
+			    a / tr->inv_m_eff[i];
+
+			if (i + 1 < n) {
+				if (i == tr->end_coupler && open) {
+					e[i] = gap_m;
+					fnext = 0.0;
+				} else
+					e[i] = draftgear_pair_deflection_at_rest(&tr->dg, fnext);
+			}
+			fprev = fnext;
+		}
+	}
+	layout(tr, x_front_m, e, xb);
+
+	if (tr->model == TRAIN_MODEL_LUMPED) {
+		for (i = 0; i < n; i++) {
+			y[i] = xb[i];
+			y[tr->o_v + (size_t)i] = v_mps;
+		}
+		return 0;
+	}
+
+	for (i = 0; i < n; i++) {
+		double a = fc[i];
+		size_t ii = (size_t)i;
+		const double sinb = tr->track->sin_slope[track_row(tr->track, xb[i])];
+
+		y[tr->o_bx + ii] = xb[i];
+		for (k = 0; k < 2; k++) {
+			size_t f = 2 * ii + (size_t)k;
+			double s = k == 0 ? 1.0 : -1.0, fsx = 0.0;
+			int l;
+
+			for (l = 0; l < 2; l++) {
+				size_t w = 2 * f + (size_t)l;
+				double sl = l == 0 ? 1.0 : -1.0;
+				/* Spin: J*omega' = T - r*F, omega' = a/r. */
+				double t_axle = 0.25 * tb[i] * tr->r[w];
+				double fcreep = (t_axle - a / (tr->r[w] * tr->inv_jw[w])) / tr->r[w];
+				/* Wheelset surge: m_w*a = F_creep - m_w*g*sin - F_p. */
+				double fp = fcreep - tr->mw[w] * tr->g * sinb - tr->mw[w] * a;
+				double nrm = tr->statics[tr->type[i]].wheel_load_N;
+				double s_creep = wheelrail_creepage_for_force(&tr->wr, nrm,
+				    v_mps, fcreep);
+
+				fsx += fp;
+				y[tr->o_wx + w] = 0.0;      /* set below, after the frame */
+				y[tr->o_om + w] = v_mps * (1.0 + s_creep) / tr->r[w];
+				/* store the primary deflection temporarily in wx */
+				y[tr->o_wx + w] = fp / tr->kpx[i] + sl * tr->half_wheelbase[i];
+			}
+			/* Frame surge: m_f*a = sum F_p - F_s - m_f*g*sin. */
+			fsx -= tr->mf[i] * tr->g * sinb + tr->mf[i] * a;
+			y[tr->o_fx + f] = xb[i] + s * tr->half_spacing[i] + fsx / tr->ksx[i];
+			for (l = 0; l < 2; l++) {
+				size_t w = 2 * f + (size_t)l;
+
+				y[tr->o_wx + w] += y[tr->o_fx + f];
+			}
+		}
+	}
+	for (i = 0; i < 17 * n; i++)
+		y[tr->o_v + (size_t)i] = 0.0;
+	for (i = 0; i < n; i++)
+		y[tr->o_v + tr->o_bx + (size_t)i] = v_mps;
+	for (i = 0; i < 2 * n; i++)
+		y[tr->o_v + tr->o_fx + (size_t)i] = v_mps;
+	for (i = 0; i < 4 * n; i++)
+		y[tr->o_v + tr->o_wx + (size_t)i] = v_mps;
+	(void)err;
+	(void)errlen;
+	return 0;
+}
+
+double
+train_car_x(const struct train *tr, const double *y, int car)
+{
+	return y[tr->o_bx + (size_t)car];
+}
+
+double
+train_car_v(const struct train *tr, const double *y, int car)
+{
+	return y[tr->o_v + tr->o_bx + (size_t)car];
+}
+
+double
+train_car_acc(const struct train *tr, const double *dydt, int car)
+{
+	return dydt[tr->o_v + tr->o_bx + (size_t)car];
+}
+
+static double
+body_th(const struct train *tr, const double *y, int car)
+{
+	return tr->model == TRAIN_MODEL_2D ? y[tr->o_bth + (size_t)car] : 0.0;
+}
+
+static double
+body_vth(const struct train *tr, const double *y, int car)
+{
+	return tr->model == TRAIN_MODEL_2D ? y[tr->o_v + tr->o_bth + (size_t)car] : 0.0;
+}
+
+double
+train_front_face_m(const struct train *tr, const double *y, int car)
+{
+	return train_car_x(tr, y, car) + tr->half_len[car] -
+	    tr->h_coupler_b[car] * body_th(tr, y, car);
+}
+
+double
+train_rear_face_m(const struct train *tr, const double *y, int car)
+{
+	return train_car_x(tr, y, car) - tr->half_len[car] -
+	    tr->h_coupler_b[car] * body_th(tr, y, car);
+}
+
+double
+train_coupler_deflection(const struct train *tr, const double *y, int c)
+{
+	return train_rear_face_m(tr, y, c) - train_front_face_m(tr, y, c + 1);
+}
+
+double
+train_coupler_force(const struct train *tr, const double *y, int c)
+{
+	double de = (train_car_v(tr, y, c) - tr->h_coupler_b[c] * body_vth(tr, y, c)) -
+	    (train_car_v(tr, y, c + 1) - tr->h_coupler_b[c + 1] * body_vth(tr, y, c + 1));
+
+	return coupler_force(tr, c, train_coupler_deflection(tr, y, c), de);
+}
+
+double
+train_car_tb(const struct train *tr, const double *y, int car)
+{
+	int k = tr->train_of[car];
+	double share = y[tr->o_fa + (size_t)k] / tr->nmotor[k];
+
+	return tr->motor[car] * traction_saturate_N(&tr->tb[tr->type[car]], share,
+	    train_car_v(tr, y, car));
+}
+
+double
+train_applied_tb(const struct train *tr, const double *y, int k)
+{
+	double s = 0.0;
+	int i;
+
+	for (i = 0; i < tr->n; i++)
+		if (tr->train_of[i] == k)
+			s += train_car_tb(tr, y, i);
+	return s;
+}
+
+double
+train_wheelset_normal(const struct train *tr, const double *y, int w)
+{
+	double sq;
+
+	if (tr->model != TRAIN_MODEL_2D)
+		return 0.0;
+	return wheelrail_normal(&tr->wr, tr->delta0[w] +
+	    irregularity_at(tr->irr, y[tr->o_wx + (size_t)w]) - y[tr->o_wz + (size_t)w], &sq);
+}
+
+#define CHECK(cond, ...) do { if (!(cond)) { snprintf(err, errlen, __VA_ARGS__); return -1; } } while (0)
+
+int
+train_check(const struct train *tr, const double *y, char *err, size_t errlen)
+{
+	int n = tr->n, i, k;
+	double sum = 0.0, xlo = track_start_m(tr->track), xhi = track_end_m(tr->track);
+	size_t j;
+
+	for (j = 0; j < tr->dim; j++)
+		sum += y[j];
+	if (!isfinite(sum)) {
+		for (j = 0; j < tr->dim && isfinite(y[j]); j++)
+			;
+		if (tr->model == TRAIN_MODEL_LUMPED)
+			CHECK(0, "car %d: state not finite (the time step is too large "
+			    "or the state diverged)", (int)(j % (size_t)n) + 1);
+		CHECK(0, "state entry %zu not finite (the time step is too large "
+		    "or the state diverged)", j);
+	}
+	for (i = 0; i < n; i++) {
+		double x = train_car_x(tr, y, i), v = train_car_v(tr, y, i);
+
+		CHECK(x - tr->half_len[i] >= xlo && x + tr->half_len[i] <= xhi,
+		    "car %d: x_m = %.17g: off the track [%.17g, %.17g]", i + 1, x, xlo, xhi);
+		CHECK(v > 0.0 && v < 150.0, "car %d: v_mps = %.17g: out of range (0, 150)",
+		    i + 1, v);
+	}
+	for (i = 0; i + 1 < n; i++) {
+		double e = train_coupler_deflection(tr, y, i);
+
+		CHECK(e > -0.3 && (e < 0.3 || (i == tr->end_coupler &&
+		    tr->end_mode == TRAIN_COUPLER_COMPRESSION_ONLY)),
+		    "coupler %d: deflection_m = %.17g: beyond 0.3 m (diverged)", i + 1, e);
+	}
+	if (tr->model != TRAIN_MODEL_2D)
+		return 0;
+	for (i = 0; i < n; i++) {
+		const double lim_z = 0.05, lim_th = 0.05;
+
+		CHECK(fabs(y[tr->o_bz + (size_t)i]) < lim_z, "car %d: body z_m = %.17g: "
+		    "beyond 0.05 m (diverged)", i + 1, y[tr->o_bz + (size_t)i]);
+		CHECK(fabs(y[tr->o_bth + (size_t)i]) < lim_th, "car %d: body pitch_rad = "
+		    "%.17g: beyond 0.05 rad (diverged)", i + 1, y[tr->o_bth + (size_t)i]);
+		for (k = 0; k < 2; k++) {
+			size_t f = 2 * (size_t)i + (size_t)k;
+
+			CHECK(fabs(y[tr->o_fz + f]) < lim_z, "car %d: bogie %d z_m = %.17g: "
+			    "beyond 0.05 m (diverged)", i + 1, k + 1, y[tr->o_fz + f]);
+			CHECK(fabs(y[tr->o_fth + f]) < lim_th, "car %d: bogie %d pitch_rad = "
+			    "%.17g: beyond 0.05 rad (diverged)", i + 1, k + 1, y[tr->o_fth + f]);
+		}
+		for (k = 0; k < 4; k++) {
+			size_t w = 4 * (size_t)i + (size_t)k;
+			double vw = y[tr->o_v + tr->o_wx + w];
+			double s = (y[tr->o_om + w] * tr->r[w] - vw) / vw;
+
+			CHECK(fabs(y[tr->o_wz + w]) < lim_z, "car %d: wheelset %d z_m = %.17g: "
+			    "beyond 0.05 m (diverged)", i + 1, k + 1, y[tr->o_wz + w]);
+			CHECK(fabs(s) < 0.5, "car %d: wheelset %d creepage = %.17g: beyond "
+			    "0.5 (diverged)", i + 1, k + 1, s);
+		}
+	}
+	return 0;
+}

@@ -1,0 +1,154 @@
+/*
+ * train: the cars and couplers of one or two trains as one ODE system,
+ * y' = f(t, y), in two implementations behind one interface:
+ *
+ *   TRAIN_MODEL_2D      each car 7 rigid bodies (car body, 2 bogie frames,
+ *                       4 wheelsets) with surge x, bounce z and pitch theta
+ *                       (21 DOF a car; a wheelset's pitch rate is its spin
+ *                       omega, its spin angle does not enter the forces and
+ *                       is not integrated); MODEL.md section 4 and appendix.
+ *   TRAIN_MODEL_LUMPED  one longitudinal DOF per car, the same draft gears,
+ *                       resistance, gradient, traction and lag; the car's
+ *                       inertia includes its wheelsets' rotary mass 4*J/r^2
+ *                       so both models coast alike.
+ *
+ * Conventions (MODEL.md appendix): x along the track in the direction of
+ * travel (absolute track position), z up, theta nose-up; a point at
+ * (a_P forward, h_P up) of a body's CoG moves as x_P = x - h_P*theta,
+ * z_P = z + a_P*theta.  z and theta are measured from the static
+ * equilibrium on a perfect level track: the suspensions carry their static
+ * preloads at z = 0, and a wheelset's Hertz compression is
+ * delta = delta0 + eta(x_w) - z_w (delta0 the static compression, eta the
+ * irregularity), so the appendix's z_w is our z_w - delta0.
+ *
+ * State layout (structure of arrays, 2D, n cars; indices of frames are
+ * 2*car + {0 front, 1 rear}, of wheelsets 4*car + {0..3, front to rear}):
+ *     positions   bx[n] bz[n] bth[n] fx[2n] fz[2n] fth[2n] wx[4n] wz[4n]   17n
+ *     velocities  the same 17n in the same order, then omega[4n]           21n
+ *     lag         fa[2]: the applied (lagged) T/B force of each train
+ * so the derivative of the first 17n entries is a copy of the next 17n.
+ * Lumped: x[n] v[n] fa[2].
+ *
+ * Couplers: coupler c (0-based) joins car c and car c+1; its deflection is
+ * the distance between the rear coupler face of car c and the front face
+ * of car c+1 (positive apart), tension positive.  With two trains the end
+ * coupler joins the leader's last car and the follower's first; its mode
+ * (latched or compression only) and the two T/B commands are inputs held
+ * constant over a step, set between steps by the caller.
+ *
+ * The right-hand side allocates nothing and touches no state but its
+ * scratch arrays (not reentrant on one train object).  Never prints.
+ */
+#ifndef TRAIN_H
+#define TRAIN_H
+
+#include <stddef.h>
+
+#include "irregularity.h"
+#include "params.h"
+#include "track.h"
+
+enum train_model { TRAIN_MODEL_2D = 0, TRAIN_MODEL_LUMPED = 1 };
+
+/* The same values as coupling.h's enum coupling_mode. */
+enum train_coupler_mode { TRAIN_COUPLER_COMPRESSION_ONLY = 0, TRAIN_COUPLER_LATCHED = 1 };
+
+struct train {
+	int model;
+	int n;                      /* cars */
+	int ntrains;                /* 1 or 2 */
+	int split;                  /* first car of train 2 (n when one train) */
+	int end_coupler;            /* split - 1, or -1 */
+	int end_mode;               /* enum train_coupler_mode */
+	double u_N[2];              /* T/B command of each train (input) */
+	int nmotor[2];
+	double mass_kg[2];          /* each train's mass */
+	size_t dim;
+
+	/* state offsets */
+	size_t o_bx, o_bz, o_bth, o_fx, o_fz, o_fth, o_wx, o_wz;
+	size_t o_v;                 /* start of the velocities (2D: 17n) */
+	size_t o_om;                /* wheelset spin (2D) */
+	size_t o_fa;
+
+	/* per car */
+	int *type, *train_of;
+	double *motor;              /* 1.0 for a motor car */
+	double *m_car, *inv_m_eff, *aero, *half_len, *h_coupler_b;
+	double *mb, *inv_mb, *inv_ib, *half_spacing, *half_wheelbase;
+	double *h_sec_b, *h_sec_f, *h_prim_f;
+	double *ps, *ksz, *csz, *ksx, *csx;
+	double *pp, *kpz, *cpz, *kpx, *cpx;
+	double *mf, *inv_mf, *inv_if;
+	/* per wheelset */
+	double *mw, *inv_mw, *inv_jw, *r, *delta0;
+	/* scratch (n each) */
+	double *s_tb_car, *s_sin_b, *s_cos_b, *s_curve;
+
+	struct wheelrail_coef wr;
+	struct draftgear_coef dg;
+	struct resistance_params res;
+	struct traction_params tb[PARAMS_NTYPES];
+	struct vehicle_statics statics[PARAMS_NTYPES];
+	double g, tau;
+	const struct track *track;
+	const struct irregularity *irr;
+};
+
+/*
+ * Builds the system for consist C (all cars; SPLIT = index of the first
+ * car of the second train, or C->n for one train).  TRACK and IRR must
+ * outlive the train.  Returns 0, or -1 with a message.
+ */
+int train_init(struct train *tr, int model, const struct model_params *p,
+    const struct consist *c, int split, const struct track *track,
+    const struct irregularity *irr, char *err, size_t errlen);
+void train_free(struct train *tr);
+
+/* The right-hand side; CTX is a struct train.  Returns 0. */
+int train_rhs(double t, const double *y, double *dydt, void *ctx);
+
+/*
+ * The initial state: every car at speed V_MPS, car 1's front coupler face
+ * at X_FRONT_M, the end coupler (two trains) at face distance GAP_M when
+ * in compression-only mode, each train's lag state at FA_N[train].
+ * Vertically the exact static equilibrium; longitudinally the
+ * quasi-static force chain of each independently moving part at its
+ * common acceleration (coupler and suspension deflections, creepages).
+ * The pitch moments of the longitudinal forces are not balanced (angles
+ * of order 1e-5 rad settle within the first second).
+ * Returns 0, or -1 with a message (e.g. compression-only with GAP_M <= 0).
+ */
+int train_equilibrium(struct train *tr, double *y, double v_mps, double x_front_m,
+    double gap_m, const double fa_N[2], char *err, size_t errlen);
+
+/*
+ * The force each train needs to hold speed V_MPS with its cars laid out
+ * from X_FRONT_M at nominal spacing (resistance + gradient), in OUT_N[2].
+ */
+void train_hold_force(const struct train *tr, double v_mps, double x_front_m,
+    double gap_m, double out_N[2]);
+
+/* Observations of a state Y (and its derivative DYDT where named). */
+double train_car_x(const struct train *tr, const double *y, int car);
+double train_car_v(const struct train *tr, const double *y, int car);
+double train_car_acc(const struct train *tr, const double *dydt, int car);
+double train_front_face_m(const struct train *tr, const double *y, int car);
+double train_rear_face_m(const struct train *tr, const double *y, int car);
+double train_coupler_deflection(const struct train *tr, const double *y, int c);
+double train_coupler_force(const struct train *tr, const double *y, int c);
+/* Applied T/B force of car CAR (0 for a trailer), after saturation. */
+double train_car_tb(const struct train *tr, const double *y, int car);
+/* Sum of the cars' applied T/B forces of train K. */
+double train_applied_tb(const struct train *tr, const double *y, int k);
+/* Normal force of wheelset W (2D; 0 in lumped mode). */
+double train_wheelset_normal(const struct train *tr, const double *y, int w);
+
+/*
+ * Plausibility of a state after a step: finite, bounded displacements,
+ * angles, creepages and coupler deflections, cars on the track.  Returns 0,
+ * or -1 with "car N: quantity: value" in ERR.
+ */
+int train_check(const struct train *tr, const double *y, char *err, size_t errlen);
+
+#endif

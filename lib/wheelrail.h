@@ -1,0 +1,103 @@
+/*
+ * wheelrail: the wheel-rail contact of one wheelset (both wheels lumped,
+ * 2D model, MODEL.md section 4).
+ *
+ * Normal: Hertz, N = 2*C_H*delta^1.5 per wheelset, delta the compression
+ * (including the rail's vertical irregularity), N = 0 for delta <= 0
+ * (loss of contact).  delta^1.5 is computed as delta*sqrt(delta) (exact,
+ * and several times cheaper than pow).
+ *
+ * Tangential: Polach's creep force model, longitudinal only (Polach,
+ * "A fast wheel-rail forces calculation computer code", Vehicle System
+ * Dynamics 33 (1999) suppl. 728-739; with the reduction factors kA, kS and
+ * the slip-velocity dependent friction of Polach, Wear 258 (2005)
+ * 992-1000, Eqs 9-13).  Per wheel with normal force Q:
+ *
+ *     mu  = mu0*((1 - A)*exp(-B*w) + A)          w = |omega*r - v|
+ *     eps = pi*G*a*b*c11*|s| / (4*Q*mu)           s = (omega*r - v)/v
+ *     F   = sign(s)*(2*Q*mu/pi)*(kA*eps/(1 + (kA*eps)^2) + atan(kS*eps))
+ *
+ * The contact semi-axes a, b scale with Q^(1/3) (Hertz).  With
+ * Q = C_H*delta^1.5 that is exactly a*b = a_ref*b_ref*delta/delta_ref, so
+ * Q^(1/3) never has to be computed:
+ *
+ *     eps = K*|s| / (mu*sqrt(delta)),   K = pi*G*c11*a_ref*b_ref / (4*C_H*delta_ref)
+ *
+ * with delta_ref = (Q_ref/C_H)^(2/3), the compression at the load Q_ref at
+ * which a_ref, b_ref are given.  The remaining transcendental calls per
+ * wheelset are one sqrt, one exp and one atan.
+ */
+#ifndef WHEELRAIL_H
+#define WHEELRAIL_H
+
+#include <math.h>
+
+struct wheelrail_params {
+	double hertz_c;          /* C_H per wheel, N/m^1.5 */
+	double polach_ka;        /* reduction factor in the area of adhesion */
+	double polach_ks;        /* reduction factor in the area of slip */
+	double mu0;              /* maximum friction coefficient */
+	double mu_a;             /* A: mu_inf/mu0 */
+	double mu_b_spm;         /* B: friction decay, s/m */
+	double shear_modulus_pa; /* G */
+	double kalker_c11;       /* c11 */
+	double semi_a_m;         /* a at Q_ref */
+	double semi_b_m;         /* b at Q_ref */
+	double q_ref_n;          /* wheel load of a_ref, b_ref */
+};
+
+/* Constants derived once from the parameters (no transcendental calls later). */
+struct wheelrail_coef {
+	double two_ch;           /* 2*C_H: N per wheelset = two_ch*delta^1.5 */
+	double eps_k;            /* K of the header comment, m^0.5 */
+	double ka, ks, mu0, mu_a, mu_b;
+	double two_over_pi;      /* 2/pi */
+};
+
+void wheelrail_coef_init(struct wheelrail_coef *c, const struct wheelrail_params *p);
+
+/* Static compression (m) of one wheelset carrying N_N in total. */
+double wheelrail_static_compression(const struct wheelrail_params *p, double n_N);
+
+/*
+ * Normal force N (N, whole wheelset) for compression DELTA_M, and
+ * sqrt(max(delta,0)) in *SQRT_DELTA for the creep law.  Branch-free.
+ */
+static inline double
+wheelrail_normal(const struct wheelrail_coef *c, double delta_m, double *sqrt_delta)
+{
+	double d = delta_m > 0.0 ? delta_m : 0.0;
+	double sq = sqrt(d);
+
+	*sqrt_delta = sq;
+	return c->two_ch * d * sq;
+}
+
+/*
+ * Longitudinal creep force (N, whole wheelset, forward positive) for
+ * normal force N_N, sqrt of the compression SQRT_DELTA, wheelset speed
+ * V_MPS (> 0) and circumferential speed OMEGA_R_MPS = omega*r.
+ * The total over both wheels is 2*F = sign(s)*(2*N*mu/pi)*(...) with N = 2*Q.
+ * N = 0 gives F = 0 (the 1e-300 keeps eps finite for delta = 0).
+ */
+static inline double
+wheelrail_creep(const struct wheelrail_coef *c, double n_N, double sqrt_delta,
+    double v_mps, double omega_r_mps)
+{
+	double slip = omega_r_mps - v_mps;          /* slip velocity, m/s */
+	double w = fabs(slip);
+	double as = w / v_mps;                      /* |s| */
+	double mu = c->mu0 * ((1.0 - c->mu_a) * exp(-c->mu_b * w) + c->mu_a);
+	double eps = c->eps_k * as / (mu * sqrt_delta + 1e-300);
+	double kae = c->ka * eps;
+	double g = kae / (1.0 + kae * kae) + atan(c->ks * eps);
+	double f = c->two_over_pi * n_N * mu * g;
+
+	return copysign(f, slip);
+}
+
+/* The creepage s with wheelset creep force F_N at normal force N_N, speed V (Newton). */
+double wheelrail_creepage_for_force(const struct wheelrail_coef *c, double n_N,
+    double v_mps, double f_N);
+
+#endif
