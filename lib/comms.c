@@ -117,18 +117,20 @@ comms_send(struct comms *c, const struct comms_msg *msg)
 	return 0;
 }
 
-static void
+/* Returns 1 when M became the latest, 0 when it was dropped. */
+static int
 deliver(struct comms *c, const struct comms_msg *m)
 {
 	if (c->have_latest && m->t_sent_s <= c->latest.t_sent_s) {
 		c->n_dropped++;         /* older than what we hold */
-		return;
+		return 0;
 	}
 	c->latest = *m;
 	c->have_latest = 1;
 	c->n_delivered++;
 	if (m->t_arrive_s > c->last_delivery_s)
 		c->last_delivery_s = m->t_arrive_s;
+	return 1;
 }
 
 int
@@ -139,10 +141,9 @@ comms_receive(struct comms *c, double t_now_s)
 	if (c->p.policy == COMMS_IN_ORDER) {
 		/* Arrival times are non-decreasing along the queue. */
 		while (c->count > 0 && c->queue[c->head].t_arrive_s <= t_now_s) {
-			deliver(c, &c->queue[c->head]);
+			n += deliver(c, &c->queue[c->head]);
 			c->head = (c->head + 1) % COMMS_QUEUE_MAX;
 			c->count--;
-			n++;
 		}
 		return n;
 	}
@@ -164,13 +165,12 @@ comms_receive(struct comms *c, double t_now_s)
 		}
 		if (best < 0)
 			break;
-		deliver(c, &c->queue[(c->head + best) % COMMS_QUEUE_MAX]);
+		n += deliver(c, &c->queue[(c->head + best) % COMMS_QUEUE_MAX]);
 		for (i = best; i > 0; i--)
 			c->queue[(c->head + i) % COMMS_QUEUE_MAX] =
 			    c->queue[(c->head + i - 1) % COMMS_QUEUE_MAX];
 		c->head = (c->head + 1) % COMMS_QUEUE_MAX;
 		c->count--;
-		n++;
 	}
 	return n;
 }

@@ -95,7 +95,7 @@ int comms_send(struct comms *c, const struct comms_msg *msg);
 
 /*
  * Delivers every message due by T_NOW_S.  Returns the number delivered
- * now; the freshest delivered message is in c->latest (have_latest 1
+ * now (not counting those dropped as overtaken); the freshest delivered message is in c->latest (have_latest 1
  * from the first delivery on).
  */
 int comms_receive(struct comms *c, double t_now_s);

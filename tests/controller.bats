@@ -1,0 +1,269 @@
+#!/usr/bin/env bats
+# The follower controller (lib/dcctl) on the article's Eq 1 point-mass
+# plant, and its disturbances: the radio link (lib/comms), the localisation
+# errors (lib/sensors), the end-coupler state machine (lib/coupling).
+# MODEL.md sections 6-8, issue 4.  Test programs: tests/c/dcctl_pointmass.c
+# and tests/c/disturb_check.c.
+bats_require_minimum_version 1.5.0
+
+setup() {
+	load helper
+	PM="$TBIN/dcctl_pointmass"
+	DC="$TBIN/disturb_check"
+}
+
+# pm ARGS...: one closed-loop run; its summary row is in $output.
+pm() {
+	run -0 "$PM" "$@"
+	[ "${#lines[@]}" -eq 2 ]
+}
+
+# v NAME: the field NAME of the summary row in $output.
+v() { echo "$output" | col "$1"; }
+
+# kv NAME: the value of NAME=... in $output.
+kv() { echo "$output" | tr ' ' '\n' | sed -n "s/^$1=//p"; }
+
+# below A B: A < B (numbers), with a message naming both.
+below() {
+	awk -v a="$1" -v b="$2" 'BEGIN { if (a == "" || !(a + 0 < b + 0)) { printf "expected %s < %s\n", a, b; exit 1 } }'
+}
+
+# --- exact model, no disturbances: below 1 mm (issue 4) ---
+
+@test "dcctl: tanh coupling (d0 34 m, hr 0.082, tm 60 s), exact model: error below 1 mm throughout" {
+	pm --shape tanh --process couple
+	# Issue 4: below 1 mm after the initial transient; the run starts on
+	# the reference, so there is none.  Measured 3.8e-7 m (dt 10 ms).
+	below "$(v max_after_settle_m)" 1e-3
+	below "$(v max_trans_m)" 1e-5
+	[ "$(v sat_steps)" -eq 0 ]
+}
+
+@test "dcctl: exp coupling (amax 0.2175, tm 25 s, 3 sigma = 0.5 tm - 5), exact model: below 1 mm" {
+	pm --shape exp --process couple
+	below "$(v max_after_settle_m)" 1e-3
+	# Measured 2.6e-6 m; the profile closes the d0 it implies (MODEL.md s.3).
+	below "$(v max_trans_m)" 2e-5
+	assert_close "$(v d0_m)" 34.0745 0 1e-4
+}
+
+@test "dcctl: tanh decoupling (tm 90 s) and exp decoupling, exact model: below 1 mm" {
+	pm --shape tanh --process decouple
+	below "$(v max_after_settle_m)" 1e-3
+	pm --shape exp --process decouple
+	below "$(v max_after_settle_m)" 1e-3
+}
+
+@test "dcctl: the reference read from bin/gapref is tracked the same as the closed forms" {
+	[ -x "$BIN/gapref" ] || skip "bin/gapref not built"
+	"$BIN/gapref" --shape tanh --process couple >"$BATS_TEST_TMPDIR/tanh.csv"
+	pm --gapref "$BATS_TEST_TMPDIR/tanh.csv"
+	below "$(v max_after_settle_m)" 1e-3
+	# gapref warns that the article's exp profile exceeds 5 km/h (stderr).
+	"$BIN/gapref" --shape exp --process decouple >"$BATS_TEST_TMPDIR/exp.csv" 2>/dev/null
+	pm --gapref "$BATS_TEST_TMPDIR/exp.csv"
+	below "$(v max_after_settle_m)" 1e-3
+}
+
+@test "dcctl: the ZOH compensation keeps the discretisation error first order small (dt 20 ms still < 1 mm)" {
+	pm --shape exp --dt-ctl 0.02
+	# Measured 9.6e-6 m at 20 ms, 2.6e-6 at 10 ms, 1.4e-6 at 1 ms.
+	below "$(v max_after_settle_m)" 1e-4
+}
+
+# --- adaptation ---
+
+@test "dcctl: resistance prior 30 % high: the adaptation brings the error below 1 mm within the 30 s hold" {
+	pm --shape tanh --res-error 0.3 --settle 30
+	# Issue 4: back below 1 mm.  Measured: settles at 14.5 s, estimate
+	# within 1 % at 10.5 s, peak error 12 mm before.
+	below "$(v settle_1mm_s)" 30
+	below "$(v max_after_settle_m)" 1e-3
+	below "$(v adapt_1pct_s)" 30
+}
+
+@test "dcctl: resistance prior 30 % low, exp coupling and tanh decoupling: below 1 mm after the hold" {
+	pm --shape exp --res-error -0.3 --settle 30
+	below "$(v max_after_settle_m)" 1e-3
+	pm --shape tanh --process decouple --res-error -0.3 --settle 30
+	below "$(v max_after_settle_m)" 1e-3
+}
+
+@test "dcctl: resistance 30 % off with a leader speed wave (+-0.5 m/s, 60 s): below 1 mm after the hold" {
+	pm --shape tanh --res-error 0.3 --leader wave --settle 30
+	below "$(v max_after_settle_m)" 1e-3
+}
+
+@test "dcctl: with a known grade of 10 per mille the error stays below 1 mm" {
+	pm --shape tanh --grade 10
+	below "$(v max_after_settle_m)" 1e-3
+}
+
+@test "dcctl: the measured-acceleration variant also tracks below 1 mm" {
+	pm --shape exp --measured-acc
+	below "$(v max_after_settle_m)" 1e-3
+}
+
+# --- initial conditions off the reference ---
+
+@test "dcctl: from 2 m and 1 m/s off the reference it converges below 1 mm within the hold" {
+	pm --shape tanh --gap-offset 2 --speed-offset 1 --settle 30
+	# Measured: below 1 mm from 11.4 s on; no saturation needed.
+	below "$(v settle_1mm_s)" 30
+	below "$(v max_after_settle_m)" 1e-3
+	pm --shape exp --gap-offset -2 --speed-offset -1 --settle 30
+	below "$(v settle_1mm_s)" 30
+	below "$(v max_after_settle_m)" 1e-3
+}
+
+@test "dcctl: from 20 m off and 3 m/s too fast, with saturation, it still converges" {
+	pm --shape tanh --pre 60 --gap-offset -20 --speed-offset 3 --settle 60
+	[ "$(v sat_steps)" -gt 0 ]
+	below "$(v max_after_settle_m)" 1e-3
+}
+
+# --- saturation ---
+
+@test "dcctl: a reference asking for 1 m/s^2 is reported as saturated, the command stays in the envelope" {
+	pm --shape exp --amax 1.0
+	[ "$(v sat_steps)" -gt 0 ]
+	below 0 "$(v max_excess_N)"
+	# Envelope (MODEL.md s.4, 4 motor cars): traction <= 4*920 kW / v,
+	# brake >= -4*1100 kW / v; v > 20 m/s here, so |u| below 184 / 220 kN.
+	below "$(v u_max_N)" 184001
+	below -220001 "$(v u_min_N)"
+}
+
+@test "dcctl: the article's references need no saturation" {
+	for s in tanh exp; do
+		pm --shape "$s"
+		[ "$(v sat_steps)" -eq 0 ]
+	done
+}
+
+# --- with the disturbances (delay, localisation errors) ---
+
+@test "dcctl: with delays and localisation errors the error stays bounded (3 seeds, 4 cases)" {
+	for c in "tanh couple" "exp couple" "tanh decouple" "exp decouple"; do
+		set -- $c
+		for seed in 1 2 3; do
+			pm --shape "$1" --process "$2" --noise --seed "$seed"
+			echo "$1 $2 seed $seed: ${lines[1]}"
+			# Bound: the GNSS gap error has std 0.071 m (MODEL.md s.7,
+			# two trains); the filtered tracking error must stay well
+			# inside it.  Measured over seeds 1-10: max 0.071 m (start,
+			# estimate from the first GNSS samples), 0.034 m in the
+			# transition, 0.011 m within 5 cm of contact.
+			below "$(v max_trans_m)" 0.1
+			below "$(v max_pre_m)" 0.15
+			below "$(v max_contact_m)" 0.02
+			below "$(v max_contact_rate_err_mps)" 0.01
+			[ "$(v sat_steps)" -eq 0 ]
+		done
+	done
+}
+
+@test "dcctl: the disturbed run is reproducible: same seed, same bytes; another seed, another run" {
+	run -0 "$PM" --shape exp --noise --seed 7
+	a="$output"
+	run -0 "$PM" --shape exp --noise --seed 7
+	[ "$output" = "$a" ]
+	run -0 "$PM" --shape exp --noise --seed 8
+	[ "$output" != "$a" ]
+}
+
+@test "dcctl_pointmass: bad usage exits 2" {
+	run -2 "$PM" --shape square
+	run -2 "$PM" --res-error abc
+	run -2 "$PM" extra
+	run -1 "$PM" --gapref /nonexistent/file.csv
+}
+
+# --- comms ---
+
+@test "comms: delay statistics, normal(45 ms, 10 ms), never negative" {
+	run -0 "$DC" comms-stats 100000 1
+	# MODEL.md s.7.  Sampling tolerance for 1e5 draws: the standard error
+	# of the mean is 0.032 ms and of the std 0.022 ms; we allow 0.15 ms
+	# (about 5 standard errors).  Truncation at 0 moves the mean < 1e-6 s.
+	assert_close "$(kv mean_s)" 0.045 0 1.5e-4
+	assert_close "$(kv std_s)" 0.010 0 1.5e-4
+	below -1e-300 "$(kv min_s)"
+}
+
+@test "comms: Eq 8 is exact for a constant-speed leader; Eq 9 is its error under acceleration" {
+	run -0 "$DC" comms-eq8 3
+	# Exact up to rounding of x = 5000 m + v*t (1e-9 m allowed).
+	below "$(kv max_pos_err_m)" 1e-9
+	below "$(kv max_speed_err_mps)" 1e-12
+	# Article Eq 9: 0.5*a*age^2 = 0.5*0.5*0.06^2 = 9e-4 m.
+	assert_close "$(kv eq9_err_m)" 9e-4 1e-9
+}
+
+@test "comms: latest-wins never goes back in time and drops the overtaken; in-order loses nothing" {
+	run -0 "$DC" comms-order latest
+	[ "$(kv reordered)" -eq 0 ]
+	[ "$(kv dropped)" -gt 0 ]
+	[ $(( $(kv delivered) + $(kv dropped) + $(kv in_flight) )) -eq "$(kv sent)" ]
+	run -0 "$DC" comms-order inorder
+	[ "$(kv reordered)" -eq 0 ]
+	[ "$(kv dropped)" -eq 0 ]
+	[ $(( $(kv delivered) + $(kv in_flight) )) -eq "$(kv sent)" ]
+}
+
+# --- sensors ---
+
+@test "sensors: GNSS/IMU error std 0.05 m, correlation time 2 s; gap error sqrt(2) larger; inter-train 0.025 m white" {
+	run -0 "$DC" sensors-stats 1
+	echo "$output"
+	# Defaults (MODEL.md s.7 and lib/sensors.h): 20000 s of samples.  The
+	# AR(1) with rho = exp(-0.05) has an effective 1e4 independent samples:
+	# standard error of the std 0.7 %, allowed 3 %; of the lag-1
+	# correlation time 1.5 %, allowed 10 % (15 % for the 1/e crossing).
+	assert_close "$(kv gnss_std_m)" 0.05 0.03
+	assert_close "$(kv gnss_corr_lag1_s)" 2.0 0.10
+	assert_close "$(kv gnss_corr_1e_s)" 2.0 0.15
+	assert_close "$(kv gap_far_std_m)" 0.0707107 0.03
+	assert_close "$(kv gap_far_corr_lag1_s)" 2.0 0.10
+	# 95 % within 0.1 m (article: "below 0.1 m at 95 %"), +-1 %.
+	assert_close "$(kv gnss_frac_below_0.1m)" 0.9545 0 0.01
+	# Inter-train: 2e5 white samples, std error 0.16 %, allowed 2 %;
+	# lag-1 autocorrelation 0 +- 0.01 (4.5 standard errors).
+	assert_close "$(kv its_std_m)" 0.025 0.02
+	assert_close "$(kv its_rho1)" 0 0 0.01
+	assert_close "$(kv its_frac_below_0.05m)" 0.9545 0 0.005
+}
+
+@test "sensors: same seed, same sequence; another seed, another" {
+	run -0 "$DC" sensors-seq 42 200
+	a="$output"
+	[ "${#lines[@]}" -eq 200 ]
+	run -0 "$DC" sensors-seq 42 200
+	[ "$output" = "$a" ]
+	run -0 "$DC" sensors-seq 43 200
+	[ "$output" != "$a" ]
+}
+
+# --- coupling ---
+
+@test "coupling: coupling latches at the first gap <= 0 and hands the follower to the leader's command" {
+	run -0 "$DC" coupling
+	assert_line "couple_start=open mode=0 cmd=0"
+	# Gaps 0.5, 0.1, 0.001, -0.0005 at t = 0, 1, 2, 3: latch at t = 3,
+	# and stays latched when the gap opens again (it takes tension).
+	assert_line "couple_event t=3 ev=1"
+	assert_line "couple_end=latched mode=1 cmd=1 coupling_time_s=3"
+}
+
+@test "coupling: decoupling releases at the command, separates at the first gap > 0, counts impacts" {
+	run -0 "$DC" coupling
+	assert_line "decouple_start=latched mode=1 cmd=1"
+	assert_line "decouple_event t=1 ev=2"
+	assert_line "decouple_event t=3 ev=4"
+	assert_line "decouple_event t=4 ev=8"
+	assert_line "decouple_event t=4.2 ev=16"
+	# Two separate contact episodes; the largest force 8.5 kN (magnitude).
+	assert_line "decouple_end=released mode=0 cmd=0 decoupling_time_s=3 impacts=2 max_impact_force_N=8500 first_impact_s=4"
+	assert_line "bad_process=-1"
+}
