@@ -5,6 +5,7 @@
 #include <err.h>
 #include <getopt.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -48,6 +49,36 @@ static const char *const processes[] = { "couple", "decouple", NULL };
 static const char *const columns[] = {
 	"t_s", "gap_m", "gap_rate_mps", "gap_acc_mps2", "gap_jerk_mps3",
 };
+
+/* Set by SIGINT/SIGTERM; the row loop stops at the next row boundary. */
+static volatile sig_atomic_t stop_signal;
+
+static void
+on_stop_signal(int sig)
+{
+	stop_signal = sig;
+}
+
+/*
+ * Catches SIGINT and SIGTERM (unless ignored, as under nohup) so that an
+ * interrupted run ends after a whole row; a second signal kills.
+ */
+static void
+catch_stop_signals(void)
+{
+	static const int sigs[] = { SIGINT, SIGTERM };
+	struct sigaction sa, old;
+	size_t i;
+
+	memset(&sa, 0, sizeof(sa));
+	sa.sa_handler = on_stop_signal;
+	sa.sa_flags = SA_RESTART | SA_RESETHAND;
+	sigemptyset(&sa.sa_mask);
+	for (i = 0; i < sizeof(sigs) / sizeof(sigs[0]); i++)
+		if (sigaction(sigs[i], NULL, &old) == 0 &&
+		    old.sa_handler != SIG_IGN)
+			sigaction(sigs[i], &sa, NULL);
+}
 
 static void
 usage(void)
@@ -287,8 +318,14 @@ main(int argc, char *argv[])
 	/* Samples at i*dt, and the end of the last hold always included. */
 	n = (long)ceil(steps - 1e-9);
 	csvout_init(&out, 1, (int)precision);
+	catch_stop_signals();
 	write_or_die(&out, csvout_header(&out, columns, 5));
 	for (i = 0; i <= n; i++) {
+		if (stop_signal) {
+			write_or_die(&out, csvout_flush(&out));
+			errx(128 + stop_signal, "interrupted: output ends after "
+			    "%ld whole rows", i);
+		}
 		t = i < n ? (double)i * dt : total;
 		if (i < n && t >= total)
 			continue;

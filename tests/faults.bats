@@ -1,0 +1,85 @@
+#!/usr/bin/env bats
+# I/O faults: a full disk, a reader that goes away, an interrupt.  The
+# promise (issue 5): exit 1 with a message on a write error; quiet when
+# the reader of a pipe has gone; never half a row.
+
+setup() {
+	load helper
+	T="$BATS_TEST_TMPDIR"
+}
+
+# A d0calc input of N parameter sets (speeds 20..).
+d0sets() {
+	awk -v n="$1" 'BEGIN { print "speed_kmh"; for (i = 0; i < n; i++) print 20 + i % 200 }'
+}
+
+# whole_rows FILE NFIELDS: every line ends in LF and has NFIELDS fields.
+whole_rows() {
+	[ ! -s "$1" ] || [ "$(tail -c 1 "$1" | od -An -c | tr -d ' ')" = '\n' ] || {
+		echo "$1: last line has no LF: $(tail -c 80 "$1")"; return 1; }
+	awk -F, -v n="$2" 'NF != n { print FILENAME ":" NR ": " NF " fields"; bad = 1 } END { exit bad }' "$1"
+}
+
+@test "faults: every tool exits 1 with a write error on a full disk" {
+	run -1 bash -c '"$1/d0calc" >/dev/full' _ "$BIN"
+	assert_output 'd0calc: write error: No space left on device'
+	run -1 bash -c '"$1/gapref" --shape exp --process couple >/dev/full' _ "$BIN"
+	assert_line 'gapref: write error: No space left on device'
+	run -1 bash -c '"$1/gapref" --shape tanh --process couple 2>/dev/null | "$1/metrics" >/dev/full' _ "$BIN"
+	assert_output 'metrics: write error: No space left on device'
+	# Large output: the error comes at a mid-run flush, not only at the end.
+	d0sets 5000 >"$T/sets.csv"
+	run -1 bash -c '"$1/d0calc" "$2" >/dev/full' _ "$BIN" "$T/sets.csv"
+	assert_output 'd0calc: write error: No space left on device'
+}
+
+@test "faults: --help and --version to a full disk exit 1" {
+	for t in d0calc gapref metrics; do
+		run -1 bash -c '"$1" --help >/dev/full' _ "$BIN/$t"
+		run -1 bash -c '"$1" --version >/dev/full' _ "$BIN/$t"
+	done
+}
+
+@test "faults: a closed pipe ends gapref and d0calc quietly and at once" {
+	# gapref at dt 1e-5 s writes ~180 MB: it can only end early through the
+	# closed pipe.  Status 141 = SIGPIPE (it did not run on); no message.
+	run -0 bash -c 'set -o pipefail; timeout 20 "$1/gapref" --shape tanh --process couple --dt 1e-5 2>"$2" | head -n 1; echo "status ${PIPESTATUS[0]}"' _ "$BIN" "$T/err"
+	assert_output $'t_s,gap_m,gap_rate_mps,gap_acc_mps2,gap_jerk_mps3\nstatus 141'
+	# (gapref's design-limit warning is expected; nothing else.)
+	run -1 grep -v 'gapref: warning: ' "$T/err"
+	d0sets 200000 >"$T/sets.csv"
+	run -0 bash -c 'timeout 20 "$1/d0calc" "$3" 2>"$2" | head -n 2 >/dev/null; echo "status ${PIPESTATUS[0]}"' _ "$BIN" "$T/err" "$T/sets.csv"
+	assert_output 'status 141'
+	run -0 cat "$T/err"
+	assert_output ''
+}
+
+# sigint_run DIR CMD...: runs CMD (output DIR/out, messages DIR/err) into
+# a pipe whose reader waits 1 s, so that CMD is blocked in write() when
+# SIGINT comes at 0.4 s; killed there, it would leave a cut row.  Prints
+# CMD's exit status.  (set -m: a background job must not ignore SIGINT.)
+sigint_run() {
+	local d=$1
+	shift
+	mkfifo "$d/fifo"
+	bash -c 'set -m
+		d=$1; shift
+		{ exec 3<"$d/fifo"; sleep 1; cat <&3 >"$d/out"; } &
+		reader=$!
+		"$@" >"$d/fifo" 2>"$d/err" &
+		pid=$!
+		sleep 0.4
+		kill -INT "$pid"
+		wait "$pid"; echo "status $?"
+		wait "$reader"' _ "$d" "$@"
+}
+
+@test "faults: SIGINT mid-run on gapref: exit 130, a message, only whole rows" {
+	run -0 sigint_run "$T" "$BIN/gapref" --shape tanh --process couple --dt 1e-5
+	assert_line 'status 130'
+	run -0 grep -v 'gapref: warning: ' "$T/err"
+	assert_output --regexp '^gapref: interrupted: output ends after [0-9]+ whole rows$'
+	# More than a pipe's worth arrived, and it ends at a row's end.
+	[ "$(wc -c <"$T/out")" -gt 65536 ]
+	run -0 whole_rows "$T/out" 5
+}
