@@ -1,0 +1,43 @@
+#!/usr/bin/env bats
+# Output depends only on inputs, options and the seed (INTERFACES.md):
+# the same command twice gives the same bytes.
+
+setup() {
+	load helper
+	T="$BATS_TEST_TMPDIR"
+}
+
+# twice NAME CMD...: runs CMD twice (stdout to T/NAME.1, T/NAME.2) and
+# checks the two outputs are equal and not empty.
+twice() {
+	local name=$1
+	shift
+	"$@" >"$T/$name.1" 2>/dev/null || return 1
+	"$@" >"$T/$name.2" 2>/dev/null || return 1
+	[ -s "$T/$name.1" ] || { echo "$name: empty output"; return 1; }
+	cmp "$T/$name.1" "$T/$name.2"
+}
+
+@test "determinism: d0calc from options and from a file, twice, same bytes" {
+	run -0 twice d0 "$BIN/d0calc" --speed-kmh 120
+	awk 'BEGIN { srand(7); print "speed_kmh,ws"; for (i = 0; i < 300; i++) printf "%.17g,%.17g\n", 20 + 300 * rand(), 1 + rand() }' >"$T/sets.csv"
+	run -0 twice d0f "$BIN/d0calc" "$T/sets.csv"
+	[ "$(wc -l <"$T/d0f.1")" -eq 301 ]
+}
+
+@test "determinism: gapref (tanh, exp; couple, decouple), twice, same bytes" {
+	for shape in tanh exp; do
+		for p in couple decouple; do
+			run -0 twice "g-$shape-$p" "$BIN/gapref" --shape "$shape" --process "$p"
+		done
+	done
+	# The four references differ from one another (the test can see a change).
+	run -1 cmp -s "$T/g-tanh-couple.1" "$T/g-exp-couple.1"
+	run -1 cmp -s "$T/g-tanh-couple.1" "$T/g-tanh-decouple.1"
+}
+
+@test "determinism: d0calc | gapref --d0 - | metrics, twice, same bytes" {
+	pipeline() { "$BIN/d0calc" | "$BIN/gapref" --d0 - --shape exp --process couple 2>/dev/null | "$BIN/metrics" --label run=a; }
+	run -0 twice pipe pipeline
+	[ "$(wc -l <"$T/pipe.1")" -eq 2 ]
+}
