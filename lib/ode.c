@@ -1,4 +1,12 @@
 /* ode: classical RK4, fixed step (see ode.h). */
+/*
+ * GCC's -O2 vectorises only loops whose trip count is a multiple of the
+ * vector width; the state's length is not, so allow the cheap cost model
+ * (loops with an epilogue) here.  Portable: other compilers ignore it.
+ */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("vect-cost-model=cheap")
+#endif
 #include <stdlib.h>
 #include <string.h>
 
@@ -33,25 +41,28 @@ ode_rk4_step(struct ode_rk4 *s, const struct ode_system *sys, double t, double h
     double *y)
 {
 	size_t i, n = s->dim;
-	double *k1 = s->k1, *k2 = s->k2, *k3 = s->k3, *k4 = s->k4, *yt = s->ytmp;
+	/* restrict: the five arrays never overlap (one block, disjoint parts),
+	 * which lets the compiler vectorise the updates. */
+	double *restrict k1 = s->k1, *restrict k2 = s->k2, *restrict k3 = s->k3;
+	double *restrict k4 = s->k4, *restrict yt = s->ytmp, *restrict yy = y;
 	double h2 = 0.5 * h, h6 = h / 6.0;
 	int rc;
 
 	if ((rc = sys->rhs(t, y, k1, sys->params)) != 0)
 		return rc;
 	for (i = 0; i < n; i++)
-		yt[i] = y[i] + h2 * k1[i];
+		yt[i] = yy[i] + h2 * k1[i];
 	if ((rc = sys->rhs(t + h2, yt, k2, sys->params)) != 0)
 		return rc;
 	for (i = 0; i < n; i++)
-		yt[i] = y[i] + h2 * k2[i];
+		yt[i] = yy[i] + h2 * k2[i];
 	if ((rc = sys->rhs(t + h2, yt, k3, sys->params)) != 0)
 		return rc;
 	for (i = 0; i < n; i++)
-		yt[i] = y[i] + h * k3[i];
+		yt[i] = yy[i] + h * k3[i];
 	if ((rc = sys->rhs(t + h, yt, k4, sys->params)) != 0)
 		return rc;
 	for (i = 0; i < n; i++)
-		y[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+		yy[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
 	return 0;
 }

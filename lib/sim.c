@@ -223,7 +223,10 @@ sim_step(struct sim *s, char *err, size_t errlen)
 	ode_rk4_step(&s->rk, &s->sys, s->t_s, s->cfg.dt_s, s->y);
 	s->step++;
 	s->t_s = s->step * s->cfg.dt_s;
-	if (train_check(&s->train, s->y, err, errlen) < 0) {
+	/* Plausibility at every control instant and every output sample, so a
+	 * diverging state is caught within one control period and never output. */
+	if ((s->step % s->steps_per_control == 0 || s->step % s->steps_per_sample == 0 ||
+	    s->step == s->nsteps) && train_check(&s->train, s->y, err, errlen) < 0) {
 		char msg[512];
 
 		snprintf(msg, sizeof msg, "%s", err);

@@ -1,4 +1,12 @@
 /* train: the 2D multibody and the lumped train models (see train.h). */
+/*
+ * GCC's -O2 vectorises only loops whose trip count is a multiple of the
+ * vector width; the state's length is not, so allow the cheap cost model
+ * (loops with an epilogue) here.  Portable: other compilers ignore it.
+ */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("vect-cost-model=cheap")
+#endif
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -527,6 +535,41 @@ train_equilibrium(struct train *tr, double *y, double v_mps, double x_front_m,
 	}
 	for (i = 0; i < 17 * n; i++)
 		y[tr->o_v + (size_t)i] = 0.0;
+	/*
+	 * On an irregular rail: each wheelset sits on its rail (z_w = eta,
+	 * z_w' = v*eta'), each frame and body follows rigidly (mean height and
+	 * slope of what carries it), so the suspensions start at their static
+	 * forces and only the rail's curvature is left to excite them.
+	 */
+	for (i = 0; i < 4 * n; i++) {
+		double x = y[tr->o_wx + (size_t)i], h = 0.01;
+
+		y[tr->o_wz + (size_t)i] = irregularity_at(tr->irr, x);
+		y[tr->o_v + tr->o_wz + (size_t)i] = v_mps *
+		    (irregularity_at(tr->irr, x + h) - irregularity_at(tr->irr, x - h)) / (2.0 * h);
+	}
+	for (i = 0; i < 2 * n; i++) {
+		size_t f = (size_t)i, w = 2 * f;
+		double bw2 = 2.0 * tr->half_wheelbase[i / 2];
+
+		for (k = 0; k < 2; k++) {
+			size_t o = k ? tr->o_v : 0;
+
+			y[o + tr->o_fz + f] = 0.5 * (y[o + tr->o_wz + w] + y[o + tr->o_wz + w + 1]);
+			y[o + tr->o_fth + f] = (y[o + tr->o_wz + w] - y[o + tr->o_wz + w + 1]) / bw2;
+		}
+	}
+	for (i = 0; i < n; i++) {
+		size_t ii = (size_t)i, f = 2 * ii;
+		double as2 = 2.0 * tr->half_spacing[i];
+
+		for (k = 0; k < 2; k++) {
+			size_t o = k ? tr->o_v : 0;
+
+			y[o + tr->o_bz + ii] = 0.5 * (y[o + tr->o_fz + f] + y[o + tr->o_fz + f + 1]);
+			y[o + tr->o_bth + ii] = (y[o + tr->o_fz + f] - y[o + tr->o_fz + f + 1]) / as2;
+		}
+	}
 	for (i = 0; i < n; i++)
 		y[tr->o_v + tr->o_bx + (size_t)i] = v_mps;
 	for (i = 0; i < 2 * n; i++)
