@@ -183,16 +183,19 @@ exp_area(const struct gapref *g, double t)
 }
 
 /*
- * Q(t) = amax int_0^t G = amax((t - c) G(t) + sigma^2 (g(t - c) - g(c))),
- * with g(t - c) - g(c) = g(c) expm1(t (2c - t) / (2 sigma^2)).
+ * Q(t) = amax int_0^t G = amax((t - c) G(t) + sigma^2 (g(t - c) - g(c))).
+ * Near the ends of the bell, where g(t - c) is close to g(c), the
+ * difference is g(c) expm1(t (2c - t) / (2 sigma^2)); elsewhere it is
+ * taken directly (g(c) may underflow to 0 for a narrow bell).
  */
 static double
 exp_closed(const struct gapref *g, double t)
 {
-	double s2 = g->sigma_s * g->sigma_s;
+	double s2 = g->sigma_s * g->sigma_s, x = t - g->c_s;
+	double e = t * (2.0 * g->c_s - t) / (2.0 * s2);
+	double dg = e < 1.0 ? g->g_c * expm1(e) : exp(-x * x / (2.0 * s2)) - g->g_c;
 
-	return g->amax_mps2 * ((t - g->c_s) * exp_area(g, t) +
-	    s2 * g->g_c * expm1(t * (2.0 * g->c_s - t) / (2.0 * s2)));
+	return g->amax_mps2 * (x * exp_area(g, t) + s2 * dg);
 }
 
 static void

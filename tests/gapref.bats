@@ -1,0 +1,360 @@
+#!/usr/bin/env bats
+# gapref: transitional gap references (MODEL.md section 3, article Eqs 5-7).
+bats_require_minimum_version 1.5.0
+
+setup() {
+	load helper
+}
+
+synopsis_of_help() { "$BIN/$1" --help | sed 's/^usage: //' | tr -s ' \t\n' '   ' | sed 's/^ //; s/ $//'; }
+synopsis_of_man() {
+	mandoc -Tascii "$TOP/man/$1.1" | command col -b |
+		sed -n '/^SYNOPSIS/,/^DESCRIPTION/p' | sed '1d;$d' |
+		tr -s ' \t\n' '   ' | sed 's/^ //; s/ $//'
+}
+
+# check_closed_form SHAPE PROCESS D0 HR TM AMAX PRE POST FILE: every row of
+# FILE against an independent evaluation in Python/mpmath at 40 digits.
+# tanh: Eq 5 itself, its derivatives by mpmath's numerical differentiation.
+# exp: Eq 6 integrated forward in closed form (erf; a different derivation
+# from lib/gapref.c's mirrored form), itself checked against quadrature of
+# Eq 6 at random points; a missing one of d0, amax, tm derived here.
+# Tolerance per value: 1e-9 relative, plus 1e-12 of the channel's peak
+# where a value crosses zero or underflows.  Prints the worst relative error.
+check_closed_form() {
+	python3 - "$@" <<'PY'
+import csv, sys, random
+from mpmath import mp, mpf, tanh, erf, exp, sqrt, pi, diff, quad
+mp.dps = 40
+shape, process = sys.argv[1], sys.argv[2]
+d0, hr, tm, amax, pre, post = [mpf(x) if x else None for x in sys.argv[3:9]]
+path = sys.argv[9]
+s = 1 if process == 'couple' else -1
+
+def exp_profile(A, T):
+    sig = (T / 2 - 5) / 3
+    c = T / 2
+    K = sig * sqrt(pi / 2)
+    r2 = sig * sqrt(2)
+    y0 = c / r2
+    E0 = erf(y0)
+    F = lambda y: y * erf(y) + exp(-y * y) / sqrt(pi)
+    def at(tau):
+        """coupling (acc, rate, displacement, jerk) at local time tau"""
+        if tau < 0:
+            return (mpf(0),) * 4
+        if tau <= T:
+            y = (tau - c) / r2
+            a = -A * exp(-y * y)
+            v = -A * K * (erf(y) + E0)
+            x = -A * K * (r2 * (F(y) - F(y0)) + E0 * tau)
+            return a, v, x, -a * (tau - c) / sig**2
+        if tau > 2 * T:
+            tau = 2 * T
+            a0, v, x, j = at(tau)
+            return mpf(0), v, x, mpf(0)
+        _, vT, xT, _ = at(T)
+        y = (tau - 3 * c) / r2
+        a = A * exp(-y * y)
+        v = vT + A * K * (erf(y) + E0)
+        x = xT + vT * (tau - T) + A * K * (r2 * (F(y) - F(y0)) + E0 * (tau - T))
+        return a, v, x, -a * (tau - 3 * c) / sig**2
+    return at
+
+def closure(A, T):
+    return -exp_profile(A, T)(2 * T)[2]
+
+if shape == 'exp':
+    if tm is None:
+        lo, hi = mpf(10), mpf(20)
+        while closure(amax, hi) < d0:
+            lo, hi = hi, hi * 2
+        for _ in range(200):
+            mid = (lo + hi) / 2
+            lo, hi = (mid, hi) if closure(amax, mid) < d0 else (lo, mid)
+        tm = (lo + hi) / 2
+    elif amax is None:
+        amax = d0 / closure(mpf(1), tm)
+    elif d0 is None:
+        d0 = closure(amax, tm)
+    prof = exp_profile(amax, tm)
+    # The closed forms against quadrature of Eq 6 at random points.
+    rng = random.Random(1)
+    for _ in range(2):
+        tau = mpf(rng.uniform(0, 2 * float(tm)))
+        acc = lambda u: prof(u)[0]
+        pts = [0, tm / 2, tm, 3 * tm / 2, 2 * tm]
+        pts = [p for p in pts if p < tau] + [tau]
+        v = quad(acc, pts)
+        x = quad(lambda u: (tau - u) * acc(u), pts)
+        _, pv, px, _ = prof(tau)
+        assert abs(v - pv) < mpf('1e-25') and abs(x - px) < mpf('1e-24'), (tau, v, pv, x, px)
+    def expected(t):
+        a, v, x, j = prof(t - pre)
+        if s == 1:
+            return d0 + x, v, a, j
+        return -x, -v, -a, -j
+else:
+    g = lambda t: d0 / 2 * (1 - s * tanh(hr * (t - pre - tm)))
+    def expected(t):
+        return g(t), diff(g, t, 1), diff(g, t, 2), diff(g, t, 3)
+
+rows = list(csv.DictReader(open(path)))
+names = ['gap_m', 'gap_rate_mps', 'gap_acc_mps2', 'gap_jerk_mps3']
+exp_rows = []
+for r in rows:
+    t = mpf(r['t_s'])
+    exp_rows.append((t, [mpf(r[n]) for n in names], expected(t)))
+peak = [max(abs(e[k]) for _, _, e in exp_rows) for k in range(4)]
+worst = 0
+bad = 0
+for t, got, e in exp_rows:
+    for k in range(4):
+        err = abs(got[k] - e[k])
+        if err > mpf('1e-9') * abs(e[k]) + mpf('1e-12') * peak[k]:
+            bad += 1
+            if bad < 5:
+                print('t=%s %s: got %s expected %s' % (t, names[k], got[k], mp.nstr(e[k], 20)))
+        if abs(e[k]) > mpf('1e-6') * peak[k]:
+            worst = max(worst, err / abs(e[k]))
+tend = float(rows[-1]['t_s'])
+print('rows %d max_rel %.3g bad %d end_t %.17g d0 %s amax %s tm %s' % (
+    len(rows), worst, bad, tend, mp.nstr(d0, 10), mp.nstr(amax, 10) if amax else '-', mp.nstr(tm, 10)))
+sys.exit(1 if bad else 0)
+PY
+}
+
+@test "gapref: the article's tanh coupling through metrics: 1.394 m/s, 0.0880 m/s^2, 0.0187 m/s^3" {
+	run -0 sh -c "'$BIN/gapref' --shape tanh --process couple --d0 34 --hr 0.082 --tm 60 2>/dev/null | '$BIN/metrics'"
+	# Issue 2 / MODEL.md s.3 closed forms d0 hr/2, d0 hr^2 2/(3 sqrt 3),
+	# d0 hr^3 (article Table 2: 1.39, 0.09, 0.02); tolerance 0.5 %.
+	assert_close "$(echo "$output" | col max_gap_rate_mps)" 1.394 0.005
+	assert_close "$(echo "$output" | col max_gap_acc_mps2)" 0.0880 0.005
+	assert_close "$(echo "$output" | col max_gap_jerk_mps3)" 0.0187 0.005
+}
+
+@test "gapref: tanh decoupling gives the same magnitudes, the gap opening" {
+	run -0 sh -c "'$BIN/gapref' --shape tanh --process decouple --d0 34 --hr 0.082 --tm 60 2>/dev/null | '$BIN/metrics'"
+	# Same closed forms as coupling (the profile is mirrored); 0.5 %.
+	assert_close "$(echo "$output" | col max_gap_rate_mps)" 1.394 0.005
+	assert_close "$(echo "$output" | col max_gap_acc_mps2)" 0.0880 0.005
+	assert_close "$(echo "$output" | col max_gap_jerk_mps3)" 0.0187 0.005
+	run -0 --separate-stderr "$BIN/gapref" --shape tanh --process decouple --d0 34
+	# Opening: near 0 at the start, near d0 at the end (tanh tails,
+	# (d0/2)(1 - tanh(0.082*90)) = 1.4e-5 m; tolerance 1e-4 m).
+	assert_close "$(echo "$output" | col gap_m | sed -n 1p)" 0 0 1e-4
+	assert_close "$(echo "$output" | col gap_m | tail -n 1)" 34 0 1e-4
+	# Rates positive while the gap opens.
+	[ "$(echo "$output" | col gap_rate_mps | awk '$1 < 0' | wc -l)" -eq 0 ]
+}
+
+@test "gapref: the timeline: 0 .. pre + 2 tm + post, tanh midpoint at pre + tm" {
+	run -0 --separate-stderr "$BIN/gapref" --shape tanh --process couple --dt 0.5
+	# Article: 30 s hold, tm = 60 s for coupling: t runs 0..180 s, step 0.5.
+	[ "$(echo "$output" | col t_s | sed -n 1p)" = 0 ]
+	[ "$(echo "$output" | col t_s | tail -n 1)" = 180 ]
+	[ "$(echo "$output" | sed 1d | wc -l)" -eq 361 ]
+	# At t = 90 s the gap is d0/2 and the rate at its peak -d0 hr/2
+	# (closed form; 1e-12 relative).
+	row=$(echo "$output" | awk -F, '$1 == 90')
+	assert_close "$(echo "$row" | cut -d, -f2)" 17 1e-12
+	assert_close "$(echo "$row" | cut -d, -f3)" -1.394 1e-12
+	# Decoupling's default tm is the article's 90 s: 30 + 180 + 30.
+	run -0 --separate-stderr "$BIN/gapref" --shape tanh --process decouple --dt 1
+	[ "$(echo "$output" | col t_s | tail -n 1)" = 240 ]
+	# A step that does not divide the duration still ends at its end.
+	run -0 --separate-stderr "$BIN/gapref" --shape tanh --process couple --dt 0.7
+	[ "$(echo "$output" | col t_s | tail -n 1)" = 180 ]
+	echo "$output" | col t_s | awk 'NR > 1 && !($1 > p) { exit 1 } { p = $1 }'
+}
+
+@test "gapref: the article's exp reference: 1.363 m/s, implied d0 34.07 m reported" {
+	run -0 --separate-stderr "$BIN/gapref" --shape exp --process couple --amax 0.2175 --tm 25
+	# MODEL.md s.3: amax 0.2175, tm 25 closes 34.07 m.
+	[[ "$stderr" == *"gapref: exp: implied d0 34.07"* ]]
+	echo "$output" >"$BATS_TEST_TMPDIR/e.csv"
+	run -0 "$BIN/metrics" "$BATS_TEST_TMPDIR/e.csv"
+	# Article: maximum gap rate 1.363 m/s (4.9 km/h); tolerance 0.0005 m/s.
+	assert_close "$(echo "$output" | col max_gap_rate_mps)" 1.363 0 0.0005
+	# The acceleration peaks at amax exactly (sampled at tau = tm/2).
+	assert_close "$(echo "$output" | col max_gap_acc_mps2)" 0.2175 1e-12
+	# The gap starts at the implied 34.0745 m (closed form amax tm I; 1e-4 m).
+	assert_close "$(col gap_m <"$BATS_TEST_TMPDIR/e.csv" | sed -n 1p)" 34.0745 0 1e-4
+}
+
+@test "gapref: exp with --d0 34 --tm 25 reports amax 0.21702, closes to zero, lasts 2 tm" {
+	run -0 --separate-stderr "$BIN/gapref" --shape exp --process couple --d0 34 --tm 25 --dt 0.01
+	# MODEL.md s.3: exact closure of 34 m needs amax = 0.21702.
+	[[ "$stderr" == *"gapref: exp: implied amax 0.21702"* ]]
+	# The gap ends within 1 micrometre of zero (issue 2).
+	assert_close "$(echo "$output" | col gap_m | tail -n 1)" 0 0 1e-6
+	# The gap at t = 0 is d0 itself.
+	[ "$(echo "$output" | col gap_m | sed -n 1p)" = 34 ]
+	# The acceleration is nonzero only in [pre, pre + 2 tm] = [30, 80] s.
+	echo "$output" | awk -F, 'NR > 1 && $4 != 0 { if (!f) f = $1; l = $1 } END { print f, l }' >"$BATS_TEST_TMPDIR/span"
+	read -r first last <"$BATS_TEST_TMPDIR/span"
+	assert_close "$first" 30 0 1e-9
+	assert_close "$last" 80 0 1e-9
+	# The rate is back at zero after the transition, exactly.
+	[ "$(echo "$output" | awk -F, 'NR > 1 && $1 > 80 && $3 != 0' | wc -l)" -eq 0 ]
+	# Trapezoidal integral of the rate equals the gap's change (the closed
+	# forms agree with each other; tolerance dt^2-order, 1e-6 m).
+	echo "$output" | awk -F, 'NR == 2 { g0 = $2 } NR > 2 { s += ($1 - t) * ($3 + r) / 2 } NR > 1 { t = $1; r = $3; g = $2 }
+		END { d = g0 + s - g; if (d < 0) d = -d; if (d > 1e-6) { print "integral mismatch " d; exit 1 } }'
+}
+
+@test "gapref: exp with --d0 and --amax derives tm and reports it" {
+	run -0 --separate-stderr "$BIN/gapref" --shape exp --process couple --d0 34.0745 --amax 0.2175
+	# Inverse of the previous case: tm = 25 s (bisection; 1e-4 s as printed).
+	[[ "$stderr" == *"gapref: exp: implied tm 25"* ]]
+	# It lasts 2 tm: 30 + 50 + 30 s.
+	assert_close "$(echo "$output" | col t_s | tail -n 1)" 110 0 1e-3
+}
+
+@test "gapref: every sample equals an independent closed-form evaluation to 1e-9" {
+	# Random parameter sets, not only the article's; see check_closed_form.
+	# Steps chosen so that samples fall on odd times.
+	g() { "$BIN/gapref" "$@" 2>/dev/null >"$BATS_TEST_TMPDIR/g.csv"; }
+	g --shape tanh --process couple --d0 34 --hr 0.082 --tm 60 --dt 0.61
+	check_closed_form tanh couple 34 0.082 60 "" 30 30 "$BATS_TEST_TMPDIR/g.csv"
+	g --shape tanh --process decouple --d0 120.5 --hr 0.31 --tm 20.3 --pre 3.3 --post 0 --dt 0.137
+	check_closed_form tanh decouple 120.5 0.31 20.3 "" 3.3 0 "$BATS_TEST_TMPDIR/g.csv"
+	g --shape tanh --process couple --d0 7.25 --hr 0.029 --tm 133 --pre 0 --post 12.5 --dt 0.93
+	check_closed_form tanh couple 7.25 0.029 133 "" 0 12.5 "$BATS_TEST_TMPDIR/g.csv"
+	g --shape exp --process couple --amax 0.2175 --tm 25 --dt 0.37
+	check_closed_form exp couple "" "" 25 0.2175 30 30 "$BATS_TEST_TMPDIR/g.csv"
+	g --shape exp --process decouple --d0 34 --tm 25 --dt 0.29
+	check_closed_form exp decouple 34 "" 25 "" 30 30 "$BATS_TEST_TMPDIR/g.csv"
+	g --shape exp --process couple --d0 61.3 --amax 0.41 --pre 4.1 --post 7 --dt 0.23
+	check_closed_form exp couple 61.3 "" "" 0.41 4.1 7 "$BATS_TEST_TMPDIR/g.csv"
+	g --shape exp --process decouple --amax 0.9 --tm 10.8 --pre 1 --post 1 --dt 0.0531
+	check_closed_form exp decouple "" "" 10.8 0.9 1 1 "$BATS_TEST_TMPDIR/g.csv"
+	g --shape exp --process couple --amax 0.05 --tm 140 --dt 1.13
+	check_closed_form exp couple "" "" 140 0.05 30 30 "$BATS_TEST_TMPDIR/g.csv"
+}
+
+@test "gapref: closed forms are self-consistent (tests/c/gapref_closedform)" {
+	run -0 "$TBIN/gapref_closedform"
+	assert_line "ok: 0 failures"
+}
+
+@test "gapref: --d0 - reads d0_rounded_m, else d0_m, of a d0calc stream" {
+	run -0 sh -c "'$BIN/d0calc' | '$BIN/gapref' --shape exp --process couple --d0 - --tm 25 2>/dev/null"
+	[ "$(echo "$output" | col gap_m | sed -n 1p)" = 34 ]
+	run -0 sh -c "printf 'd0_m\n40.5\n99\n' | '$BIN/gapref' --shape tanh --process couple --d0 - --hr 0.5 2>/dev/null"
+	# tanh with hr 0.5 is saturated at t = 0: the gap is d0 to 1e-12.
+	assert_close "$(echo "$output" | col gap_m | sed -n 1p)" 40.5 1e-12
+	run -1 sh -c "printf 'speed_kmh\n80\n' | '$BIN/gapref' --shape tanh --process couple --d0 -"
+	assert_output "gapref: <stdin>:1: d0_m: missing column (nor d0_rounded_m)"
+	run -1 sh -c "printf 'd0_rounded_m\n-3\n' | '$BIN/gapref' --shape tanh --process couple --d0 -"
+	assert_output "gapref: <stdin>:2: d0_rounded_m: must be greater than 0: '-3'"
+	run -1 sh -c "printf 'd0_m\nnan\n' | '$BIN/gapref' --shape tanh --process couple --d0 -"
+	assert_output "gapref: <stdin>:2: d0_m: not finite: 'nan'"
+	run -1 sh -c "printf 'd0_m\n' | '$BIN/gapref' --shape tanh --process couple --d0 -"
+	assert_output --partial "no data rows"
+	run -1 sh -c "'$BIN/gapref' --shape tanh --process couple --d0 - </dev/null"
+	assert_output --partial "gapref: <stdin>: empty input"
+	run -1 sh -c "printf 'd0_m\n\"34\n' | '$BIN/gapref' --shape tanh --process couple --d0 -"
+	assert_output --partial "unterminated quoted field"
+}
+
+@test "gapref: warns when a design limit of the article is broken" {
+	# The article's own tanh peaks at 1.394 m/s = 5.02 km/h > 5 km/h.
+	run -0 --separate-stderr "$BIN/gapref" --shape tanh --process couple
+	[[ "$stderr" == *"warning: maximum gap rate 1.394 m/s (5.018 km/h) exceeds the 5 km/h design limit"* ]]
+	run -0 --separate-stderr "$BIN/gapref" --shape tanh --process couple --d0 200 --hr 0.2
+	[[ "$stderr" == *"gap acceleration"*"1.5 m/s^2"* ]]
+	[[ "$stderr" == *"gap jerk 1.6 m/s^3 exceeds the 0.9 m/s^3"* ]]
+	# Within every limit: no warning.
+	run -0 --separate-stderr "$BIN/gapref" --shape tanh --process couple --d0 30
+	[ -z "$stderr" ]
+}
+
+@test "gapref: output reads in python csv, gnuplot and datamash" {
+	"$BIN/gapref" --shape exp --process couple --dt 0.1 2>/dev/null >"$BATS_TEST_TMPDIR/o.csv"
+	run -0 python3 -c 'import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); print(len(r), min(float(x["gap_rate_mps"]) for x in r))' "$BATS_TEST_TMPDIR/o.csv"
+	[ "${output%% *}" -eq 1101 ]
+	# Max rate 1.363 m/s (article), 0.0005.
+	assert_close "${output#* }" -1.363 0 0.0005
+	run -0 datamash -H -t, min gap_rate_mps count t_s <"$BATS_TEST_TMPDIR/o.csv"
+	assert_close "$(echo "$output" | tail -n 1 | cut -d, -f1)" -1.363 0 0.0005
+	run -0 gnuplot -e "set datafile separator comma; stats '$BATS_TEST_TMPDIR/o.csv' using 1:3 nooutput; print STATS_records, STATS_min_y"
+	[ "$(echo "$output" | awk '{ print $1 }')" -eq 1101 ]
+	assert_close "$(echo "$output" | awk '{ print $2 }')" -1.363 0 0.0005
+}
+
+@test "gapref: the same command gives the same bytes; --precision trims digits" {
+	a=$("$BIN/gapref" --shape exp --process decouple --dt 0.1 2>/dev/null | cksum)
+	b=$("$BIN/gapref" --shape exp --process decouple --dt 0.1 2>/dev/null | cksum)
+	[ "$a" = "$b" ]
+	run -0 --separate-stderr "$BIN/gapref" --shape tanh --process couple --precision 5 --dt 1
+	# No field has more than 5 significant digits.
+	echo "$output" | sed 1d | tr ',' '\n' | sed 's/e.*//; s/[-.]//g; s/^0*//' | awk 'length($0) > 5 { print; exit 1 }'
+}
+
+@test "gapref: bad options exit 2 naming the option" {
+	run -2 "$BIN/gapref" --shape tanh --process couple --d0 -1
+	assert_output --partial "gapref: --d0: must be greater than 0: '-1'"
+	run -2 "$BIN/gapref" --shape tanh --process couple --d0 0
+	assert_output --partial "gapref: --d0: must be greater than 0: '0'"
+	run -2 "$BIN/gapref" --shape tanh --process couple --d0 far
+	assert_output --partial "gapref: --d0: not a finite number: 'far'"
+	run -2 "$BIN/gapref" --shape exp --process couple --tm 10
+	assert_output --partial "gapref: --tm: must be greater than 10 for --shape exp (Eq 7: sigma = (0.5 tm - 5)/3 > 0): '10'"
+	run -2 "$BIN/gapref" --shape exp --process couple --tm 4
+	assert_output --partial "gapref: --tm: must be greater than 10"
+	run -2 "$BIN/gapref" --shape tanh --process couple --tm 0
+	assert_output --partial "gapref: --tm: must be greater than 0: '0'"
+	run -2 "$BIN/gapref" --shape tanh --process couple --dt 0
+	assert_output --partial "gapref: --dt: must be greater than 0: '0'"
+	run -2 "$BIN/gapref" --shape tanh --process couple --dt -0.01
+	assert_output --partial "gapref: --dt: must be greater than 0: '-0.01'"
+	run -2 "$BIN/gapref" --shape tanh --process couple --dt 1e-20
+	assert_output --partial "gapref: --dt: too small"
+	run -2 "$BIN/gapref" --shape tanh --process couple --hr inf
+	assert_output --partial "gapref: --hr: not a finite number: 'inf'"
+	run -2 "$BIN/gapref" --shape tanh --process couple --pre -1
+	assert_output --partial "gapref: --pre: must be at least 0: '-1'"
+	run -2 "$BIN/gapref" --shape cubic --process couple
+	assert_output --partial "gapref: --shape: unknown value (one of tanh, exp): 'cubic'"
+	run -2 "$BIN/gapref" --shape tanh --process merge
+	assert_output --partial "gapref: --process: unknown value (one of couple, decouple): 'merge'"
+	run -2 "$BIN/gapref" --process couple
+	assert_output --partial "gapref: --shape: missing (one of tanh, exp)"
+	run -2 "$BIN/gapref" --shape tanh
+	assert_output --partial "gapref: --process: missing (one of couple, decouple)"
+	run -2 "$BIN/gapref" --shape tanh --process couple --amax 0.2
+	assert_output --partial "gapref: --amax: only for --shape exp: '0.2'"
+	run -2 "$BIN/gapref" --shape exp --process couple --hr 0.1
+	assert_output --partial "gapref: --hr: only for --shape tanh: '0.1'"
+	run -2 "$BIN/gapref" --shape exp --process couple --d0 34 --amax 0.2 --tm 25
+	assert_output --partial "gapref: --d0, --amax, --tm: give at most two"
+	run -2 "$BIN/gapref" --shape tanh --process couple extra
+	assert_output --partial "gapref: extra: extra operand"
+	run -2 "$BIN/gapref" --shape tanh --process couple --precision 18
+	assert_output --partial "gapref: --precision: must be in [1, 17]: '18'"
+	run -2 "$BIN/gapref" --shape tanh --process couple --speed 3
+	assert_output --partial "gapref: --speed: unknown option"
+	assert_output --partial "usage: gapref"
+}
+
+@test "gapref: writing to /dev/full exits 1" {
+	run -1 sh -c "'$BIN/gapref' --shape exp --process couple >/dev/full 2>&1 | cat >&2; '$BIN/gapref' --shape exp --process couple 2>&1 >/dev/full"
+	assert_output --partial "gapref: write error: No space left on device"
+}
+
+@test "gapref: --help is the man page's synopsis, --version the version" {
+	run -0 "$BIN/gapref" --help
+	assert_line --index 0 --partial "usage: gapref"
+	[ "$(synopsis_of_help gapref)" = "$(synopsis_of_man gapref)" ]
+	run -0 "$BIN/gapref" --version
+	assert_output --regexp '^gapref [0-9]+\.[0-9]+\.[0-9]+$'
+}
+
+@test "gapref: the man page's examples run" {
+	mandoc -Tascii "$TOP/man/gapref.1" | command col -b | sed -n '/^EXAMPLES/,/^SEE ALSO/p' |
+		sed -n 's/^[[:space:]]*\$ //p' >"$BATS_TEST_TMPDIR/ex.sh"
+	[ "$(wc -l <"$BATS_TEST_TMPDIR/ex.sh")" -ge 3 ]
+	run -0 env PATH="$BIN:$PATH" sh -e "$BATS_TEST_TMPDIR/ex.sh"
+	assert_output --partial "max_gap_rate_mps"
+}
