@@ -167,7 +167,7 @@ dcctl_init(struct dcctl *c, const struct dcctl_params *p)
 	c->fa_hat_N = c->v_hat_mps = c->gap_hat_m = c->gap_var_m2 = 0;
 	c->gap_near = 0;
 	c->u_N = c->u_raw_N = 0;
-	c->started = c->fresh = 0;
+	c->started = c->fresh = c->tracking = 0;
 	c->v_prev_mps = c->rel_v_prev_mps = 0;
 	c->e_m = c->e_rate_mps = c->e_acc_mps2 = c->s_mps2 = 0;
 	c->fr_hat_N = 0;
@@ -182,11 +182,16 @@ dcctl_start(struct dcctl *c, const struct dcctl_input *in, double fa_now_N)
 {
 	int i;
 
-	c->gap_hat_m = in->gap_meas_m;
-	c->gap_near = in->gap_sensor >= 0 ? in->gap_sensor > 0 :
-	    in->gap_meas_m <= c->p.filter_switch_gap_m;
-	c->gap_var_m2 = c->gap_near ? c->p.meas_std_near_m * c->p.meas_std_near_m :
-	    c->p.meas_std_far_m * c->p.meas_std_far_m;
+	if (!c->tracking) {
+		/* No filtered estimate yet: start at the measurement. */
+		c->gap_hat_m = in->gap_meas_m;
+		c->gap_near = in->gap_sensor >= 0 ? in->gap_sensor > 0 :
+		    in->gap_meas_m <= c->p.filter_switch_gap_m;
+		c->gap_var_m2 = c->gap_near ?
+		    c->p.meas_std_near_m * c->p.meas_std_near_m :
+		    c->p.meas_std_far_m * c->p.meas_std_far_m;
+	}
+	c->tracking = 0;
 	c->v_hat_mps = in->v_mps;
 	c->fa_hat_N = fa_now_N;
 	c->u_N = c->u_raw_N = fa_now_N;
@@ -285,6 +290,7 @@ void
 dcctl_track(struct dcctl *c, const struct dcctl_input *in, double applied_N)
 {
 	if (!c->started || c->fresh) {
+		c->tracking = 0;
 		dcctl_start(c, in, isfinite(in->tb_force_N) ? in->tb_force_N :
 		    applied_N);
 		c->fresh = 0;
@@ -296,6 +302,7 @@ dcctl_track(struct dcctl *c, const struct dcctl_input *in, double applied_N)
 			    in->dt_s);
 		gap_filter(c, in);
 	}
+	c->tracking = 1;
 	c->v_hat_mps = in->v_mps;
 	c->v_prev_mps = in->v_mps;
 	c->u_N = c->u_raw_N = applied_N;

@@ -122,6 +122,7 @@ struct dcctl {
 	double u_raw_N;                 /* last command before saturation */
 	int started;
 	int fresh;                      /* started, no step yet */
+	int tracking;                   /* dcctl_track ran since the last step */
 	double v_prev_mps;              /* own speed at the last call */
 	double rel_v_prev_mps;          /* vL - vF at the last call */
 	double theta_rate_N_per_s[3];   /* last adaptation rate */
@@ -162,10 +163,15 @@ void dcctl_init(struct dcctl *c, const struct dcctl_params *p);
 
 /*
  * The controller takes over from the current state: the gap filter starts
- * at the measured gap, the speed observer at the own speed, the lag model
- * at FA_NOW_N (the T/B force being applied now, e.g. the leader's copied
- * command at the decoupling release), so the first command continues it
- * (no bump).  The resistance estimate is kept.
+ * at the measured gap (or keeps its estimate when dcctl_track ran until
+ * now), the speed observer at the own speed, the lag model at FA_NOW_N
+ * (the T/B force being applied now, e.g. the leader's copied command at
+ * the decoupling release), so the first command continues it: the bump
+ * is tau*m*((c1 + k)*e'' + (c0 + k*c1)*e' + k*c0*e) with the errors at
+ * the handover, 0 on
+ * the reference (a single noisy gap sample e of 0.025 m gives 1.2 kN;
+ * dcctl_track during the latched phase averages that away).  The
+ * resistance estimate is kept.
  */
 void dcctl_start(struct dcctl *c, const struct dcctl_input *in,
     double fa_now_N);

@@ -72,6 +72,29 @@ below() {
 	below "$(v max_after_settle_m)" 1e-4
 }
 
+@test "dcctl: the handover is bumpless: switched on in the coupled state, the first command continues the applied force" {
+	pm --shape tanh --process decouple
+	# dcctl_start at gap 0 with the force being applied, on the reference:
+	# the first command differs by the feedforward of a reference jerk of
+	# 1e-9 m/s^3 only; allowed 1 N of the 5.4 kN applied.
+	assert_close "$(v first_jump_N)" 0 0 1
+	pm --shape tanh --process decouple --latched-until 20
+	assert_close "$(v first_jump_N)" 0 0 1
+	below "$(v max_after_settle_m)" 1e-3
+}
+
+@test "dcctl: with noise, dcctl_track during the latched phase removes the bump of a single noisy gap sample" {
+	# Bump = tau*m*k*c0*e (lib/dcctl.h) = 46.5 kN/m times the gap error.
+	# Started from one inter-train sample (std 0.025 m): bound 3 sigma,
+	# 3.5 kN; measured 1.7 kN for seed 2.
+	pm --shape tanh --process decouple --noise --seed 2
+	below "$(awk -v x="$(v first_jump_N)" 'BEGIN { print x < 0 ? -x : x }')" 3500
+	# Tracked for 20 s (filter 0.2 rad/s: error std 0.8 mm): bound 3 sigma,
+	# 112 N; measured 27 N.
+	pm --shape tanh --process decouple --noise --seed 2 --latched-until 20
+	below "$(awk -v x="$(v first_jump_N)" 'BEGIN { print x < 0 ? -x : x }')" 112
+}
+
 # --- adaptation ---
 
 @test "dcctl: resistance prior 30 % high: the adaptation brings the error below 1 mm within the 30 s hold" {

@@ -18,7 +18,8 @@
  * --settle time, the time after which |error| stays below 1 mm, the
  * resistance estimate's error and the time after which it stays within
  * 1 %, the saturation report, and the error and the relative speed
- * error while the reference is within 5 cm of contact (contact).  --trace prints the time series instead.
+ * error while the reference is within 5 cm of contact (contact), and the
+ * first command minus the applied force (the bump at the handover).  --trace prints the time series instead.
  * Exit 0 when the run completes (the checks are the bats file's), 1 on bad
  * data, 2 on bad usage.
  */
@@ -292,6 +293,7 @@ main(int argc, char **argv)
 		{ "measured-acc", no_argument, NULL, 'A' },
 		{ "trace", no_argument, NULL, 'x' },
 		{ "sensor-unknown", no_argument, NULL, 'U' },
+		{ "latched-until", required_argument, NULL, 'L' },
 		{ "filter-far", required_argument, NULL, 'F' },
 		{ "filter-near", required_argument, NULL, 'N' },
 		{ "pole", required_argument, NULL, 'K' },
@@ -317,7 +319,8 @@ main(int argc, char **argv)
 	double dt_ctl = 0.01, settle = 0, amax_set = NAN, d0_set = NAN;
 	double v0 = 80.0 / 3.6, duration, t, u, last_big = 0, last_fr_big = 0;
 	double wave_amp = 0.5, wave_w = 2 * M_PI / 60, umax = -HUGE_VAL;
-	double umin = HUGE_VAL, fr_err = 0, wa, rel_err;
+	double umin = HUGE_VAL, fr_err = 0, wa, rel_err, first_jump = 0;
+	double latched_until = 0;
 	int sensor_known = 1, o, idx, leader = 0, noise = 0, trace = 0, nsub = 5, i;
 	long step;
 
@@ -373,6 +376,7 @@ main(int argc, char **argv)
 		case 'A': cp.use_measured_acc = 1; break;
 		case 'x': trace = 1; break;
 		case 'U': sensor_known = 0; break;
+		case 'L': latched_until = optd("--latched-until", 0, 1e4); break;
 		case 'F': cp.filter_far_radps = optd("--filter-far", 0, 100); break;
 		case 'N': cp.filter_near_radps = optd("--filter-near", 0, 100); break;
 		case 'K':
@@ -470,8 +474,19 @@ main(int argc, char **argv)
 			al = wave_amp * wave_w * cos(wave_w * t);
 			jl = -wave_amp * wave_w * wave_w * sin(wave_w * t);
 		}
-		gap = xl - fol.x_m;
 		reference(&r, t, &rs);
+		if (t < latched_until) {
+			/*
+			 * Latched (decoupling, before the release): the follower
+			 * moves with the leader on the reference, applying the
+			 * leader's copied command (here its own equilibrium
+			 * force); the coupler carries the rest.
+			 */
+			fol.x_m = xl - (rs.g + rg);
+			fol.v_mps = vl - rs.gd;
+			fol.fa_N = plant1d_resistance(&pp, fol.v_mps);
+		}
+		gap = xl - fol.x_m;
 
 		/* The leader's message, through the link, brought to now (Eq 8). */
 		{
@@ -503,9 +518,19 @@ main(int argc, char **argv)
 		in.gap_ref_rate_mps = rs.gd;
 		in.gap_ref_acc_mps2 = rs.gdd;
 		in.gap_ref_jerk_mps3 = rs.gddd;
-		if (step == 0)
+		if (t < latched_until) {
+			/* The controller only keeps its estimators warm. */
+			dcctl_track(&ctl, &in, fol.fa_N);
+			for (i = 0; i < nsub; i++)
+				plant1d_step(&pp, &fol, fol.fa_N, dt_ctl / nsub);
+			continue;
+		}
+		if (step == 0 || t - dt_ctl < latched_until - 1e-9) {
 			dcctl_start(&ctl, &in, fol.fa_N);
-		u = dcctl_step(&ctl, &in);
+			u = dcctl_step(&ctl, &in);
+			first_jump = u - fol.fa_N;      /* the handover bump */
+		} else
+			u = dcctl_step(&ctl, &in);
 
 		/* Measurements of this instant. */
 		e = gap - (rs.g + rg);
@@ -548,16 +573,16 @@ main(int argc, char **argv)
 		    "max_after_settle_m,settle_1mm_s,fr_err_final_N,"
 		    "adapt_1pct_s,sat_steps,sat_time_s,max_excess_N,u_max_N,"
 		    "u_min_N,msgs_dropped,d0_m,rms_contact_m,max_contact_m,"
-		    "max_contact_rate_err_mps\n");
+		    "max_contact_rate_err_mps,first_jump_N\n");
 		printf("%s,%s,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
-		    "%.6g,%.6g,%ld,%.6g,%.6g,%.6g,%.6g,%ld,%.9g,%.6g,%.6g,%.6g\n",
+		    "%.6g,%.6g,%ld,%.6g,%.6g,%.6g,%.6g,%ld,%.9g,%.6g,%.6g,%.6g,%.6g\n",
 		    gapref ? "file" : r.shape == SHAPE_EXP ? "exp" : "tanh",
 		    r.couple ? "couple" : "decouple", noise, res_error,
 		    stat_rms(&st[0]), st[0].max, stat_rms(&st[1]), st[1].max,
 		    stat_rms(&st[2]), st[2].max, after.max, last_big, fr_err,
 		    last_fr_big, ctl.n_saturated, ctl.t_saturated_s,
 		    ctl.max_excess_N, umax, umin, cm.n_dropped, r.d0_m,
-		    stat_rms(&near), near.max, near_rate.max);
+		    stat_rms(&near), near.max, near_rate.max, first_jump);
 	}
 	comms_free(&cm);
 	sensors_free(&sn);
