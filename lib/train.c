@@ -235,17 +235,17 @@ rhs_2d(const struct train *tr, const double *y, double *dydt)
 	const struct track *trk = tr->track;
 	const double g = tr->g;
 	const double *q = y, *v = y + tr->o_v;
-	const double *bx = q + tr->o_bx, *bz = q + tr->o_bz, *bth = q + tr->o_bth;
-	const double *fx = q + tr->o_fx, *fz = q + tr->o_fz, *fth = q + tr->o_fth;
-	const double *wx = q + tr->o_wx, *wz = q + tr->o_wz;
-	const double *vbx = v + tr->o_bx, *vbz = v + tr->o_bz, *vbth = v + tr->o_bth;
-	const double *vfx = v + tr->o_fx, *vfz = v + tr->o_fz, *vfth = v + tr->o_fth;
-	const double *vwx = v + tr->o_wx, *vwz = v + tr->o_wz;
-	const double *om = y + tr->o_om;
-	double *a = dydt + tr->o_v;     /* forces first, accelerations at the end */
-	double *Fbx = a + tr->o_bx, *Fbz = a + tr->o_bz, *Mb = a + tr->o_bth;
-	double *Ffx = a + tr->o_fx, *Ffz = a + tr->o_fz, *Mf = a + tr->o_fth;
-	double *Fwx = a + tr->o_wx, *Fwz = a + tr->o_wz, *dom = dydt + tr->o_om;
+	const double *restrict bx = q + tr->o_bx, *restrict bz = q + tr->o_bz, *restrict bth = q + tr->o_bth;
+	const double *restrict fx = q + tr->o_fx, *restrict fz = q + tr->o_fz, *restrict fth = q + tr->o_fth;
+	const double *restrict wx = q + tr->o_wx, *restrict wz = q + tr->o_wz;
+	const double *restrict vbx = v + tr->o_bx, *restrict vbz = v + tr->o_bz, *restrict vbth = v + tr->o_bth;
+	const double *restrict vfx = v + tr->o_fx, *restrict vfz = v + tr->o_fz, *restrict vfth = v + tr->o_fth;
+	const double *restrict vwx = v + tr->o_wx, *restrict vwz = v + tr->o_wz;
+	const double *restrict om = y + tr->o_om;
+	double *restrict a = dydt + tr->o_v;     /* forces first, accelerations at the end */
+	double *restrict Fbx = a + tr->o_bx, *restrict Fbz = a + tr->o_bz, *restrict Mb = a + tr->o_bth;
+	double *restrict Ffx = a + tr->o_fx, *restrict Ffz = a + tr->o_fz, *restrict Mf = a + tr->o_fth;
+	double *restrict Fwx = a + tr->o_wx, *restrict Fwz = a + tr->o_wz, *restrict dom = dydt + tr->o_om;
 	double *tb = tr->s_tb_car;
 	size_t i, k;
 
@@ -275,13 +275,19 @@ rhs_2d(const struct train *tr, const double *y, double *dydt)
 		size_t rb = track_row(trk, bx[i]);
 		double hs_b = tr->h_sec_b[i], hs_f = tr->h_sec_f[i], hp_f = tr->h_prim_f[i];
 		double as = tr->half_spacing[i], bw = tr->half_wheelbase[i];
+		const double ps = tr->ps[i], ksz = tr->ksz[i], csz = tr->csz[i];
+		const double ksx = tr->ksx[i], csx = tr->csx[i];
+		const double pp = tr->pp[i], kpz = tr->kpz[i], cpz = tr->cpz[i];
+		const double kpx = tr->kpx[i], cpx = tr->cpx[i];
+		const double xb = bx[i], zb = bz[i], thb = bth[i];
+		const double vxb = vbx[i], vzb = vbz[i], vthb = vbth[i];
 		double wb = g * tr->mb[i], wf = g * tr->mf[i];
 		double fbx, fbz, mb = 0.0;
 		int j, l;
 
 		/* Body: gravity, running and curving resistance (on the body). */
 		fbx = -wb * trk->sin_slope[rb] -
-		    resistance_running_N(&tr->res, tr->m_car[i], tr->aero[i], vbx[i]) -
+		    resistance_running_N(&tr->res, tr->m_car[i], tr->aero[i], vxb) -
 		    tr->m_car[i] * g * trk->curve_per_weight[rb];
 		fbz = -wb * trk->cos_slope[rb];
 		for (j = 0; j < 2; j++) {
@@ -291,13 +297,16 @@ rhs_2d(const struct train *tr, const double *y, double *dydt)
 			double dz, ddz, e, de, fsz, fsx, ffx, ffz, mf;
 
 			/* Secondary vertical: frame centre to the body at +-half spacing. */
-			dz = fz[f] - (bz[i] + s * as * bth[i]);
-			ddz = vfz[f] - (vbz[i] + s * as * vbth[i]);
-			fsz = tr->ps[i] + tr->ksz[i] * dz + tr->csz[i] * ddz;
+			const double xf = fx[f], zf = fz[f], thf = fth[f];
+			const double vxf = vfx[f], vzf = vfz[f], vthf = vfth[f];
+
+			dz = zf - (zb + s * as * thb);
+			ddz = vzf - (vzb + s * as * vthb);
+			fsz = ps + ksz * dz + csz * ddz;
 			/* Secondary longitudinal at its height on both bodies. */
-			e = (fx[f] - hs_f * fth[f]) - (bx[i] - hs_b * bth[i]) - s * as;
-			de = (vfx[f] - hs_f * vfth[f]) - (vbx[i] - hs_b * vbth[i]);
-			fsx = tr->ksx[i] * e + tr->csx[i] * de;
+			e = (xf - hs_f * thf) - (xb - hs_b * thb) - s * as;
+			de = (vxf - hs_f * vthf) - (vxb - hs_b * vthb);
+			fsx = ksx * e + csx * de;
 			fbz += fsz;
 			fbx += fsx;
 			mb += s * as * fsz - hs_b * fsx;
@@ -310,12 +319,12 @@ rhs_2d(const struct train *tr, const double *y, double *dydt)
 				double fpz, fpx;
 
 				/* Primary vertical and longitudinal, axle to frame at +-half wheelbase. */
-				dz = wz[w] - (fz[f] + sl * bw * fth[f]);
-				ddz = vwz[w] - (vfz[f] + sl * bw * vfth[f]);
-				fpz = tr->pp[i] + tr->kpz[i] * dz + tr->cpz[i] * ddz;
-				e = wx[w] - (fx[f] - hp_f * fth[f]) - sl * bw;
-				de = vwx[w] - (vfx[f] - hp_f * vfth[f]);
-				fpx = tr->kpx[i] * e + tr->cpx[i] * de;
+				dz = wz[w] - (zf + sl * bw * thf);
+				ddz = vwz[w] - (vzf + sl * bw * vthf);
+				fpz = pp + kpz * dz + cpz * ddz;
+				e = wx[w] - (xf - hp_f * thf) - sl * bw;
+				de = vwx[w] - (vxf - hp_f * vthf);
+				fpx = kpx * e + cpx * de;
 				ffz += fpz;
 				ffx += fpx;
 				mf += sl * bw * fpz - hp_f * fpx;
