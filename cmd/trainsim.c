@@ -10,7 +10,9 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "coupling.h"
 #include "csvio.h"
+#include "dcsim.h"
 #include "opt.h"
 #include "params.h"
 #include "rngstream.h"
@@ -24,18 +26,23 @@ static void
 usage(FILE *f)
 {
 	fprintf(f,
-	    "usage: trainsim [--model 2d|lumped] [--train single|coupled] [--consist file]\n"
-	    "                [--cars n] [--vehicle file] [--set key=value] [--track file]\n"
-	    "                [--speed-kmh v] [--start-m x] [--gap-m d] [--duration s]\n"
-	    "                [--dt s] [--rate hz] [--seed n] [--no-noise] [--coast]\n"
-	    "                [--full] [--precision n] [--print-params]\n"
+	    "usage: trainsim [--model 2d|lumped] [--train dynamic|single|coupled]\n"
+	    "                [--consist file] [--cars n] [--vehicle file] [--set key=value]\n"
+	    "                [--track file] [--speed-kmh v] [--start-m x] [--gap-m d]\n"
+	    "                [--duration s] [--dt s] [--rate hz] [--seed n] [--no-noise]\n"
+	    "                [--no-irregularity] [--coast] [--full] [--precision n]\n"
+	    "                [--process couple|decouple] [--rg m] [--command-time s]\n"
+	    "                [--delay-mean s] [--delay-std s] [--gnss-std m]\n"
+	    "                [--gnss-corr s] [--its-std m] [--ctl-pole 1/s]\n"
+	    "                [--adapt-pole 1/s] [--print-params] [reference.csv | -]\n"
 	    "       trainsim --help | --version\n");
 }
 
 enum {
 	O_MODEL = 256, O_TRAIN, O_CONSIST, O_CARS, O_VEHICLE, O_SET, O_TRACK, O_SPEED,
 	O_START, O_GAP, O_DURATION, O_DT, O_RATE, O_SEED, O_NONOISE, O_COAST, O_FULL,
-	O_PRECISION, O_PRINT, O_HELP, O_VERSION
+	O_PRECISION, O_PRINT, O_HELP, O_VERSION, O_PROCESS, O_RG, O_TCMD, O_DMEAN,
+	O_DSTD, O_GNSS, O_GNSSCORR, O_ITS, O_CTLPOLE, O_ADAPTPOLE, O_NOIRR
 };
 
 static const struct option longopts[] = {
@@ -58,6 +65,17 @@ static const struct option longopts[] = {
 	{ "full", no_argument, NULL, O_FULL },
 	{ "precision", required_argument, NULL, O_PRECISION },
 	{ "print-params", no_argument, NULL, O_PRINT },
+	{ "process", required_argument, NULL, O_PROCESS },
+	{ "rg", required_argument, NULL, O_RG },
+	{ "command-time", required_argument, NULL, O_TCMD },
+	{ "delay-mean", required_argument, NULL, O_DMEAN },
+	{ "delay-std", required_argument, NULL, O_DSTD },
+	{ "gnss-std", required_argument, NULL, O_GNSS },
+	{ "gnss-corr", required_argument, NULL, O_GNSSCORR },
+	{ "its-std", required_argument, NULL, O_ITS },
+	{ "ctl-pole", required_argument, NULL, O_CTLPOLE },
+	{ "adapt-pole", required_argument, NULL, O_ADAPTPOLE },
+	{ "no-irregularity", no_argument, NULL, O_NOIRR },
 	{ "help", no_argument, NULL, O_HELP },
 	{ "version", no_argument, NULL, O_VERSION },
 	{ NULL, 0, NULL, 0 }
@@ -66,6 +84,7 @@ static const struct option longopts[] = {
 struct out_ctx {
 	struct csvout out;
 	int full;
+	struct dcsim *dc;       /* the dynamic-coupling scenario, or NULL */
 };
 
 static int
@@ -73,7 +92,7 @@ write_header(struct csvout *out, const struct train *tr, int full)
 {
 	static const char *const base[] = { "t_s", "gap_m", "gap_ref_m", "gap_meas_m",
 	    "coupled", "end_coupler_force_N", "leader_v_mps", "follower_v_mps",
-	    "leader_tb_N", "follower_tb_N", "f1_acc_mps2" };
+	    "leader_tb_N", "follower_tb_N", "f1_acc_mps2", "gap_target_m" };
 	const int nbase = (int)(sizeof base / sizeof base[0]);
 	int n = tr->n, i, k = 0, nmot = 0, ncols, rc;
 	char **names, *store;
@@ -119,16 +138,24 @@ sample(void *ctx, struct sim *s)
 	struct csvout *out = &o->out;
 	const struct train *tr = &s->train;
 	int two = tr->ntrains == 2, i, rc = 0;
+	double ref[4];
 
 	rc |= csvout_num(out, s->t_s);
 	if (two)
 		rc |= csvout_num(out, sim_gap(s));
 	else
 		rc |= csvout_blank(out);
-	rc |= csvout_blank(out);        /* gap_ref_m: no reference in this tool yet */
-	rc |= csvout_blank(out);        /* gap_meas_m: no sensor model yet */
+	if (o->dc != NULL && dcref_eval(o->dc->ref, s->t_s, ref) == 0)
+		rc |= csvout_num(out, ref[0]);
+	else
+		rc |= csvout_blank(out);
+	if (o->dc != NULL && isfinite(o->dc->gap_meas_m))
+		rc |= csvout_num(out, o->dc->gap_meas_m);
+	else
+		rc |= csvout_blank(out);
 	if (two) {
-		rc |= csvout_num(out, tr->end_mode == TRAIN_COUPLER_LATCHED ? 1.0 : 0.0);
+		rc |= csvout_num(out, (o->dc ? dcsim_coupled(o->dc) :
+		    tr->end_mode == TRAIN_COUPLER_LATCHED) ? 1.0 : 0.0);
 		rc |= csvout_num(out, sim_end_coupler_force(s));
 	} else {
 		rc |= csvout_blank(out);
@@ -147,6 +174,10 @@ sample(void *ctx, struct sim *s)
 		rc |= csvout_blank(out);
 		rc |= csvout_blank(out);
 	}
+	if (o->dc != NULL && dcref_eval(o->dc->ref, s->t_s, ref) == 0)
+		rc |= csvout_num(out, ref[0] + o->dc->p.rg_m);
+	else
+		rc |= csvout_blank(out);
 	if (o->full) {
 		for (i = 0; i < tr->n; i++) {
 			rc |= csvout_num(out, train_car_x(tr, s->y, i));
@@ -174,6 +205,99 @@ default_track(struct track *t, double start_m, double length_m, char *err, size_
 	return track_from_arrays(t, 2, x, g, r, err, n);
 }
 
+/*
+ * Reads the gap reference and settles what it implies: the process
+ * (coupling when the reference closes, decoupling when it opens, unless
+ * --process says), the initial gap (the reference's first sample when
+ * coupling, latched at 0 when decoupling) and the duration (the
+ * reference's end unless --duration).  Messages here; -1 to exit 1.
+ */
+static int
+dynamic_setup(struct dcref *ref, struct dcsim_params *dp, struct sim_config *cfg,
+    int process, int rg_given, int duration_given, const char *path)
+{
+	char msg[CSVIO_ERRLEN + 64];
+	struct csvin *in;
+	double first, last, end;
+
+	if ((in = csvin_open(path, msg, sizeof msg)) == NULL) {
+		warnx("%s", msg);
+		return -1;
+	}
+	if (csvin_read_header(in) < 0 || dcref_read(ref, in, msg, sizeof msg) < 0) {
+		warnx("%s", csvin_error(in)[0] && !strstr(msg, csvin_error(in)) ?
+		    csvin_error(in) : msg);
+		csvin_close(in);
+		return -1;
+	}
+	csvin_close(in);
+	first = ref->gap_m[0];
+	last = ref->gap_m[ref->n - 1];
+	if (process < 0)
+		process = first > last ? COUPLING_COUPLE : COUPLING_DECOUPLE;
+	dp->process = process;
+	if (!rg_given)
+		dp->rg_m = process == COUPLING_COUPLE ? -0.005 : 0.002;
+	if (process == COUPLING_COUPLE && dp->rg_m > 0)
+		warnx("warning: --rg %g m > 0 when coupling: the follower aims to stop "
+		    "short of the leader and may never touch it", dp->rg_m);
+	if (process == COUPLING_DECOUPLE && dp->rg_m < 0)
+		warnx("warning: --rg %g m < 0 when decoupling: the follower aims to "
+		    "stay in contact after the release", dp->rg_m);
+	if (fabs(dp->rg_m) > 0.02)
+		warnx("warning: --rg %g m is large: the article studies 0 to 10 mm",
+		    dp->rg_m);
+	if (ref->t_s[0] > 0.0) {
+		warnx("%s: the reference starts at t = %.17g s, after the run's start (0 s)",
+		    path, ref->t_s[0]);
+		return -1;
+	}
+	end = ref->t_s[ref->n - 1];
+	if (!duration_given)
+		cfg->duration_s = end;
+	else if (cfg->duration_s > end) {
+		warnx("%s: the reference ends at t = %.17g s, before the run's end "
+		    "(--duration %.17g s)", path, end, cfg->duration_s);
+		return -1;
+	}
+	if (process == COUPLING_COUPLE) {
+		if (!(first > 0.0)) {
+			warnx("%s: a coupling reference must start apart (gap_m %.17g m "
+			    "at t = %.17g s)", path, first, ref->t_s[0]);
+			return -1;
+		}
+		cfg->gap_m = first;
+	} else {
+		if (fabs(first) > 0.01) {
+			warnx("%s: a decoupling reference must start coupled (gap_m "
+			    "%.17g m at t = %.17g s)", path, first, ref->t_s[0]);
+			return -1;
+		}
+		if (dp->t_command_s >= cfg->duration_s) {
+			warnx("--command-time %.17g s: not within the run (%.17g s)",
+			    dp->t_command_s, cfg->duration_s);
+			return -1;
+		}
+		cfg->gap_m = 0.0;
+	}
+	return 0;
+}
+
+/* Says on standard error what the user must know about the run. */
+static void
+dynamic_report(const struct dcsim *dc)
+{
+	if (dc->ctl.n_saturated > 0)
+		warnx("warning: the follower's command was saturated by the T/B "
+		    "envelope for %.3f s (largest excess %.0f N): the reference asks "
+		    "for more than the train can do", dc->ctl.t_saturated_s,
+		    dc->ctl.max_excess_N);
+	if (dc->p.process == COUPLING_COUPLE && dc->cpl.state != COUPLING_LATCHED)
+		warnx("warning: the trains did not couple within the run");
+	if (dc->p.process == COUPLING_DECOUPLE && !dc->cpl.separated)
+		warnx("warning: the trains did not separate within the run");
+}
+
 int
 main(int argc, char *argv[])
 {
@@ -191,8 +315,15 @@ main(int argc, char *argv[])
 	unsigned long long seed = 1;
 	double speed_kmh = 80.0, v;
 	static const char *const models[] = { "2d", "lumped", NULL };
-	static const char *const trains[] = { "single", "coupled", NULL };
-	int model = TRAIN_MODEL_2D, two = 1;
+	static const char *const trains[] = { "single", "coupled", "dynamic", NULL };
+	static const char *const processes[] = { "couple", "decouple", NULL };
+	int model = TRAIN_MODEL_2D, two = 2, process = -1, rg_given = 0;
+	int duration_given = 0, gap_given = 0;
+	struct dcsim_params dp;
+	struct dcsim dc;
+	struct dcref ref;
+	struct sim_hooks hooks;
+	double pole;
 
 	memset(&cfg, 0, sizeof cfg);
 	cfg.start_m = 5000.0;
@@ -200,6 +331,7 @@ main(int argc, char *argv[])
 	cfg.dt_s = 1e-3;
 	cfg.rate_hz = 100.0;
 	cfg.irregularity = 1;
+	dcsim_params_default(&dp);
 
 #define OPTFAIL(x) do { if ((x) < 0) { warnx("%s", msg); usage(stderr); return 2; } } while (0)
 	while ((ch = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
@@ -244,10 +376,12 @@ main(int argc, char *argv[])
 		case O_GAP:
 			OPTFAIL(opt_double("--gap-m", optarg, 0.0, 1e4, &cfg.gap_m, msg,
 			    sizeof msg));
+			gap_given = 1;
 			break;
 		case O_DURATION:
 			OPTFAIL(opt_double("--duration", optarg, 0.0, 1e6, &cfg.duration_s,
 			    msg, sizeof msg));
+			duration_given = 1;
 			break;
 		case O_DT:
 			OPTFAIL(opt_double_gt("--dt", optarg, 0.0, 0.1, &cfg.dt_s, msg,
@@ -262,6 +396,59 @@ main(int argc, char *argv[])
 			break;
 		case O_NONOISE:
 			cfg.irregularity = 0;
+			dp.disturbances = 0;
+			break;
+		case O_NOIRR:
+			cfg.irregularity = 0;
+			break;
+		case O_PROCESS:
+			OPTFAIL(opt_choice("--process", optarg, processes, &process, msg,
+			    sizeof msg));
+			break;
+		case O_RG:
+			OPTFAIL(opt_double("--rg", optarg, -0.1, 0.1, &dp.rg_m, msg,
+			    sizeof msg));
+			rg_given = 1;
+			break;
+		case O_TCMD:
+			OPTFAIL(opt_double("--command-time", optarg, 0.0, 1e6,
+			    &dp.t_command_s, msg, sizeof msg));
+			break;
+		case O_DMEAN:
+			OPTFAIL(opt_double("--delay-mean", optarg, 0.0, 10.0,
+			    &dp.comms.delay_mean_s, msg, sizeof msg));
+			break;
+		case O_DSTD:
+			OPTFAIL(opt_double("--delay-std", optarg, 0.0, 10.0,
+			    &dp.comms.delay_std_s, msg, sizeof msg));
+			break;
+		case O_GNSS:
+			OPTFAIL(opt_double("--gnss-std", optarg, 0.0, 100.0,
+			    &dp.sensors.gnss_std_m, msg, sizeof msg));
+			break;
+		case O_GNSSCORR:
+			OPTFAIL(opt_double_gt("--gnss-corr", optarg, 0.0, 1e4,
+			    &dp.sensors.gnss_corr_time_s, msg, sizeof msg));
+			break;
+		case O_ITS:
+			OPTFAIL(opt_double("--its-std", optarg, 0.0, 10.0,
+			    &dp.sensors.its_std_m, msg, sizeof msg));
+			break;
+		case O_CTLPOLE:
+			/* A triple pole at -p: (s + k)(s^2 + c1 s + c0) = (s + p)^3. */
+			OPTFAIL(opt_double_gt("--ctl-pole", optarg, 0.0, 100.0, &pole,
+			    msg, sizeof msg));
+			dp.ctl.k_per_s = pole;
+			dp.ctl.c1_per_s = 2 * pole;
+			dp.ctl.c0_per_s2 = pole * pole;
+			break;
+		case O_ADAPTPOLE:
+			/* Estimator double pole at -p: sum(adapt_gain) = p^2, l = 2p. */
+			OPTFAIL(opt_double_gt("--adapt-pole", optarg, 0.0, 100.0, &pole,
+			    msg, sizeof msg));
+			for (i = 0; i < 3; i++)
+				dp.ctl.adapt_gain_per_s2[i] = pole * pole / 3;
+			dp.ctl.speed_obs_gain_per_s = 2 * pole;
 			break;
 		case O_COAST:
 			cfg.coast = 1;
@@ -289,13 +476,23 @@ main(int argc, char *argv[])
 	}
 	argc -= optind;
 	argv += optind;
-	if (argc > 0) {
-		warnx("unexpected operand: '%s'", argv[0]);
+	if (argc > (two == 2 && !print ? 1 : 0)) {
+		warnx("unexpected operand: '%s'", argv[two == 2 && !print ? 1 : 0]);
+		usage(stderr);
+		return 2;
+	}
+	if (two != 2 && (process >= 0 || rg_given)) {
+		warnx("--process and --rg need --train dynamic");
+		usage(stderr);
+		return 2;
+	}
+	if (two == 2 && gap_given) {
+		warnx("--gap-m: with --train dynamic the initial gap is the reference's");
 		usage(stderr);
 		return 2;
 	}
 	cfg.model = model;
-	cfg.two_trains = two;
+	cfg.two_trains = two != 0;
 	cfg.speed_mps = speed_kmh / 3.6;
 
 	params_default(&p);
@@ -342,12 +539,35 @@ main(int argc, char *argv[])
 	    msg, sizeof msg))
 		errx(1, "%s", msg);
 	cfg.irregularity_seed = rngstream_seed(seed, RNGSTREAM_TRACK);
+	if (two == 2 && dynamic_setup(&ref, &dp, &cfg, process, rg_given,
+	    duration_given, argc > 0 ? argv[0] : "-") < 0)
+		return 1;
 	if (sim_init(&s, &p, &base, &track, &cfg, msg, sizeof msg) < 0)
 		errx(1, "%s", msg);
 	o->full = full;
+	if (two == 2) {
+		dp.seed = seed;
+		dp.ctl.tau_s = p.tb_lag_tau_s;
+		dp.ctl.mass_kg = s.train.mass_kg[1] * s.train.n / s.train.n;
+		if (dcsim_init(&dc, &dp, &ref, msg, sizeof msg) < 0)
+			errx(2, "%s", msg);
+		dc.track = &track;
+		dc.follower_half_length_m = 0.5 * (train_front_face_m(&s.train, s.y,
+		    s.train.split) - train_rear_face_m(&s.train, s.y, s.train.n - 1));
+		memset(&hooks, 0, sizeof hooks);
+		hooks.follower_command = dcsim_follower_command;
+		hooks.after_step = dcsim_after_step;
+		hooks.ctx = &dc;
+		sim_set_hooks(&s, &hooks);
+		o->dc = &dc;
+	}
 	if (write_header(&o->out, &s.train, full) < 0)
 		errx(1, "stdout: %s", o->out.err);
 	rc = sim_run(&s, sample, o, msg, sizeof msg);
+	if (rc == 2) {
+		(void)csvout_flush(&o->out);
+		errx(1, "%s", dc.err);
+	}
 	if (rc == 1)
 		errx(1, "stdout: %s", o->out.err[0] ? o->out.err : "write failed");
 	if (rc != 0) {
@@ -356,6 +576,8 @@ main(int argc, char *argv[])
 	}
 	if (csvout_flush(&o->out) < 0)
 		errx(1, "stdout: %s", o->out.err);
+	if (two == 2)
+		dynamic_report(&dc);
 	sim_free(&s);
 	track_free(&track);
 	consist_free(&base);

@@ -1,0 +1,297 @@
+/* dcsim: see dcsim.h. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "csvio.h"
+#include "dcsim.h"
+#include "rngstream.h"
+#include "sim.h"
+#include "track.h"
+#include "train.h"
+
+static const char *const ref_cols[5] = {
+	"t_s", "gap_m", "gap_rate_mps", "gap_acc_mps2", "gap_jerk_mps3",
+};
+
+void
+dcref_free(struct dcref *r)
+{
+	free(r->t_s);
+	free(r->gap_m);
+	free(r->rate_mps);
+	free(r->acc_mps2);
+	free(r->jerk_mps3);
+	memset(r, 0, sizeof(*r));
+}
+
+int
+dcref_read(struct dcref *r, struct csvin *in, char *err, size_t errlen)
+{
+	double **arr[5];
+	int col[5], i, rc;
+	long cap = 0;
+
+	memset(r, 0, sizeof(*r));
+	arr[0] = &r->t_s;
+	arr[1] = &r->gap_m;
+	arr[2] = &r->rate_mps;
+	arr[3] = &r->acc_mps2;
+	arr[4] = &r->jerk_mps3;
+	for (i = 0; i < 5; i++) {
+		if ((col[i] = csvin_require(in, ref_cols[i])) < 0) {
+			snprintf(err, errlen, "%s (a gapref stream is needed)",
+			    csvin_error(in));
+			return -1;
+		}
+	}
+	while ((rc = csvin_next(in)) == 1) {
+		double v[5];
+
+		for (i = 0; i < 5; i++) {
+			if (csvin_number(in, col[i], &v[i]) != 0)
+				goto bad;
+		}
+		if (r->n > 0 && !(v[0] > r->t_s[r->n - 1])) {
+			csvin_fail(in, col[0], "time does not increase");
+			goto bad;
+		}
+		if (r->n == cap) {
+			long ncap = cap ? 2 * cap : 4096;
+
+			for (i = 0; i < 5; i++) {
+				double *p = realloc(*arr[i], (size_t)ncap * sizeof(double));
+
+				if (p == NULL) {
+					snprintf(err, errlen, "out of memory");
+					dcref_free(r);
+					return -1;
+				}
+				*arr[i] = p;
+			}
+			cap = ncap;
+		}
+		for (i = 0; i < 5; i++)
+			(*arr[i])[r->n] = v[i];
+		r->n++;
+	}
+	if (rc < 0)
+		goto bad;
+	if (r->n < 2) {
+		snprintf(err, errlen, "%s: the reference needs at least two rows",
+		    csvin_name(in));
+		dcref_free(r);
+		return -1;
+	}
+	return 0;
+bad:
+	snprintf(err, errlen, "%s", csvin_error(in));
+	dcref_free(r);
+	return -1;
+}
+
+int
+dcref_eval(struct dcref *r, double t, double out[4])
+{
+	long k = r->cursor;
+	double h, s, s2, s3, h00, h10, h01, h11;
+
+	if (!(t >= r->t_s[0] && t <= r->t_s[r->n - 1]))
+		return -1;
+	/* Time runs forward in a simulation: walk from the last interval. */
+	if (k < 0 || k > r->n - 2 || r->t_s[k] > t)
+		k = 0;
+	while (k < r->n - 2 && r->t_s[k + 1] < t)
+		k++;
+	r->cursor = k;
+	h = r->t_s[k + 1] - r->t_s[k];
+	s = (t - r->t_s[k]) / h;
+	s2 = s * s;
+	s3 = s2 * s;
+	h00 = 2 * s3 - 3 * s2 + 1;
+	h10 = s3 - 2 * s2 + s;
+	h01 = -2 * s3 + 3 * s2;
+	h11 = s3 - s2;
+	out[0] = h00 * r->gap_m[k] + h10 * h * r->rate_mps[k] +
+	    h01 * r->gap_m[k + 1] + h11 * h * r->rate_mps[k + 1];
+	out[1] = h00 * r->rate_mps[k] + h10 * h * r->acc_mps2[k] +
+	    h01 * r->rate_mps[k + 1] + h11 * h * r->acc_mps2[k + 1];
+	out[2] = (1 - s) * r->acc_mps2[k] + s * r->acc_mps2[k + 1];
+	out[3] = (1 - s) * r->jerk_mps3[k] + s * r->jerk_mps3[k + 1];
+	return 0;
+}
+
+void
+dcsim_params_default(struct dcsim_params *p)
+{
+	memset(p, 0, sizeof(*p));
+	p->process = COUPLING_COUPLE;
+	p->rg_m = -0.005;
+	p->t_command_s = 30.0;
+	p->seed = 1;
+	p->disturbances = 1;
+	comms_params_default(&p->comms);
+	sensors_params_default(&p->sensors);
+	dcctl_params_default(&p->ctl);
+}
+
+int
+dcsim_init(struct dcsim *d, const struct dcsim_params *p, struct dcref *ref,
+    char *err, size_t errlen)
+{
+	const char *why;
+
+	memset(d, 0, sizeof(*d));
+	d->p = *p;
+	d->p.comms.disturbances = p->disturbances;
+	d->p.sensors.disturbances = p->disturbances;
+	d->ref = ref;
+	d->gap_meas_m = NAN;
+	d->gap_target_m = NAN;
+	if ((why = comms_params_check(&d->p.comms)) != NULL ||
+	    (why = sensors_params_check(&d->p.sensors)) != NULL ||
+	    (why = dcctl_params_check(&d->p.ctl)) != NULL) {
+		snprintf(err, errlen, "%s", why);
+		return -1;
+	}
+	if (!isfinite(p->rg_m) || fabs(p->rg_m) > 0.1) {
+		snprintf(err, errlen, "rg %.17g m: beyond the 100 mm a DAC pair "
+		    "can deflect", p->rg_m);
+		return -1;
+	}
+	if (comms_init(&d->comms, &d->p.comms, p->seed) != 0 ||
+	    sensors_init(&d->sensors, &d->p.sensors, p->seed) != 0) {
+		snprintf(err, errlen, "cannot set up the random generators");
+		dcsim_free(d);
+		return -1;
+	}
+	if (coupling_init(&d->cpl, p->process, p->t_command_s) != 0) {
+		snprintf(err, errlen, "bad process or command time");
+		dcsim_free(d);
+		return -1;
+	}
+	dcctl_init(&d->ctl, &d->p.ctl);
+	/* Coupling: the controller is in charge from the start. */
+	d->restart_ctl = p->process == COUPLING_COUPLE;
+	return 0;
+}
+
+void
+dcsim_free(struct dcsim *d)
+{
+	comms_free(&d->comms);
+	sensors_free(&d->sensors);
+}
+
+int
+dcsim_coupled(const struct dcsim *d)
+{
+	return d->cpl.state == COUPLING_LATCHED;
+}
+
+double
+dcsim_follower_command(void *ctx, const struct sim_observation *o)
+{
+	struct dcsim *d = ctx;
+	struct comms_msg msg;
+	struct dcctl_input in;
+	double xl, vl, al, applied;
+
+	/* 1. The leader's message, stamped now.  Before the first one has
+	 * arrived (t < the first delay) the follower uses one sent just
+	 * before the run: the trains were already in radio contact. */
+	memset(&msg, 0, sizeof(msg));
+	msg.t_sent_s = o->t_s;
+	msg.x_m = o->leader_rear_x_m;
+	msg.v_mps = o->leader_v_mps;
+	msg.a_mps2 = isfinite(o->leader_acc_mps2) ? o->leader_acc_mps2 : 0.0;
+	msg.tb_N = o->leader_command_N;
+	if (!d->comms.have_latest && d->comms.n_sent == 0) {
+		struct comms_msg pre = msg;
+
+		pre.t_sent_s = o->t_s - 1.0;
+		pre.x_m = msg.x_m - msg.v_mps * 1.0;
+		comms_send(&d->comms, &pre);
+	}
+	if (comms_send(&d->comms, &msg) != 0) {
+		snprintf(d->err, sizeof(d->err), "t = %.3f s: radio queue full", o->t_s);
+		d->failed = 1;
+	}
+	comms_receive(&d->comms, o->t_s);
+
+	/* 2. Eq 8. */
+	comms_extrapolate(&d->comms.latest, o->t_s, d->p.comms.extrapolate_speed,
+	    &xl, &vl, &al);
+
+	/* 3. The measured gap. */
+	d->gap_meas_m = xl - o->follower_front_x_m +
+	    sensors_gap_error(&d->sensors, o->t_s, o->gap_m);
+	d->last_ctl_t_s = o->t_s;
+
+	if (dcref_eval(d->ref, o->t_s, d->ref_now) != 0) {
+		snprintf(d->err, sizeof(d->err), "t = %.6g s: outside the gap "
+		    "reference [%.6g, %.6g] s", o->t_s, d->ref->t_s[0],
+		    d->ref->t_s[d->ref->n - 1]);
+		d->failed = 1;
+		return o->follower_command_N;
+	}
+	d->gap_target_m = d->ref_now[0] + d->p.rg_m;
+
+	memset(&in, 0, sizeof(in));
+	in.t_s = o->t_s;
+	in.dt_s = d->ctl_started ? o->t_s - d->prev_t_s : 0.0;
+	in.gap_meas_m = d->gap_meas_m;
+	in.leader_v_mps = vl;
+	in.leader_a_mps2 = al;
+	in.leader_jerk_mps3 = 0;
+	in.v_mps = o->follower_v_mps;
+	in.a_mps2 = isfinite(o->follower_acc_mps2) ? o->follower_acc_mps2 : 0.0;
+	in.tb_force_N = NAN;
+	in.grade_permille = 0;
+	if (d->track != NULL) {
+		/* The follower knows the track map: the grade under its middle. */
+		size_t row = track_row(d->track, o->follower_front_x_m -
+		    d->follower_half_length_m);
+
+		in.grade_permille = d->track->grade_permille[row];
+	}
+	in.gap_ref_m = d->gap_target_m;
+	in.gap_ref_rate_mps = d->ref_now[1];
+	in.gap_ref_acc_mps2 = d->ref_now[2];
+	in.gap_ref_jerk_mps3 = d->ref_now[3];
+	d->prev_t_s = o->t_s;
+
+	/* 4. Who commands the follower. */
+	if (coupling_commander(&d->cpl) == COUPLING_CMD_LEADER) {
+		/* Latched: the leader's command over the train line. */
+		applied = o->leader_command_N;
+		if (d->ctl_started)
+			dcctl_track(&d->ctl, &in, o->follower_applied_N);
+		return applied;
+	}
+	if (d->restart_ctl || !d->ctl_started) {
+		/* Bumpless take-over from the force being applied now. */
+		dcctl_start(&d->ctl, &in, o->follower_applied_N);
+		d->ctl_started = 1;
+		d->restart_ctl = 0;
+		return o->follower_command_N;
+	}
+	return dcctl_step(&d->ctl, &in);
+}
+
+int
+dcsim_after_step(void *ctx, struct sim *s, const struct sim_observation *o)
+{
+	struct dcsim *d = ctx;
+	int ev;
+
+	if (d->failed)
+		return 1;
+	ev = coupling_update(&d->cpl, o->t_s, o->gap_m, o->end_coupler_force_N);
+	if (ev & COUPLING_EV_RELEASE)
+		d->restart_ctl = 1;
+	if (coupling_mode(&d->cpl) != o->end_mode)
+		sim_set_end_coupler_mode(s, coupling_mode(&d->cpl));
+	return 0;
+}

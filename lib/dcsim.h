@@ -1,0 +1,111 @@
+/*
+ * dcsim: the Dynamic Coupling scenario on top of the sim loop (sim.h):
+ * the gap reference read from a gapref stream, the leader-to-follower
+ * radio (comms.h), the gap measurement (sensors.h), the follower's
+ * controller (dcctl.h) and the end coupler's state machine (coupling.h),
+ * joined through the sim's two hooks.  MODEL.md sections 6-8.
+ *
+ * Every control period (dcsim_follower_command):
+ *  1. the leader sends its state (rear coupler face position, speed,
+ *     acceleration, T/B command) stamped with the time;
+ *  2. the follower takes the freshest message that has arrived and
+ *     brings it to the present with Eq 8;
+ *  3. the measured gap = leader's position so estimated - own front face
+ *     position + the localisation error (GNSS/IMU above 1 m, the
+ *     inter-train sensor below);
+ *  4. while the end couplers are latched the follower applies the
+ *     leader's command (copied from the latest message); otherwise the
+ *     controller tracks reference(t) + rg.
+ * After every integration step (dcsim_after_step) the coupling state
+ * machine sees the true gap and the end coupler force; it latches at the
+ * first gap <= 0 (coupling), releases at the command time (decoupling),
+ * and sets the end coupler's mode for the next step.
+ *
+ * Never prints, never exits.
+ */
+#ifndef DCSIM_H
+#define DCSIM_H
+
+#include <stddef.h>
+
+#include "comms.h"
+#include "coupling.h"
+#include "dcctl.h"
+#include "sensors.h"
+
+struct csvin;
+struct track;
+struct sim;
+struct sim_observation;
+
+/* The gap reference, all samples in memory (a few MB for hours). */
+struct dcref {
+	double *t_s, *gap_m, *rate_mps, *acc_mps2, *jerk_mps3;
+	long n;
+	long cursor;            /* interval of the last lookup */
+};
+
+/*
+ * Reads a gapref stream (columns t_s, gap_m, gap_rate_mps, gap_acc_mps2,
+ * gap_jerk_mps3; others ignored) from IN, whose header has been read.
+ * Time must increase strictly; at least two rows.  Returns 0, or -1 with
+ * "file:line: column: reason: 'value'" in ERR.
+ */
+int dcref_read(struct dcref *r, struct csvin *in, char *err, size_t errlen);
+void dcref_free(struct dcref *r);
+
+/*
+ * The reference at T_S (within [t_s[0], t_s[n-1]]): gap and rate by cubic
+ * Hermite interpolation on (gap, rate) and (rate, acc), acceleration and
+ * jerk linearly.  OUT: gap, rate, acc, jerk.  Returns 0, or -1 outside.
+ */
+int dcref_eval(struct dcref *r, double t_s, double out[4]);
+
+struct dcsim_params {
+	int process;                    /* enum coupling_process */
+	double rg_m;                    /* RG@CI (couple) or RG@DI (decouple) */
+	double t_command_s;             /* decoupling command time */
+	unsigned long long seed;
+	int disturbances;               /* 0: no delay, no sensor error */
+	struct comms_params comms;
+	struct sensors_params sensors;
+	struct dcctl_params ctl;
+};
+
+struct dcsim {
+	struct dcsim_params p;
+	struct dcref *ref;
+	struct comms comms;
+	struct sensors sensors;
+	struct dcctl ctl;
+	struct coupling cpl;
+	int ctl_started;                /* the controller has taken over */
+	int restart_ctl;                /* take over at the next control call */
+	/* the last control instant, for the output */
+	double gap_meas_m;              /* NAN before the first */
+	double gap_target_m;            /* reference + rg */
+	double ref_now[4];
+	double last_ctl_t_s;
+	double prev_t_s;                /* the controller's last step */
+	const struct track *track;      /* for the grade (may be NULL) */
+	double follower_half_length_m;  /* front face to the train's middle */
+	int failed;                     /* the reference ran out */
+	char err[256];
+};
+
+/* Defaults: couple, rg -5 mm, command at 30 s, seed 1, disturbances on. */
+void dcsim_params_default(struct dcsim_params *p);
+
+/* Returns 0, or -1 with a message (bad parameters, allocation). */
+int dcsim_init(struct dcsim *d, const struct dcsim_params *p, struct dcref *ref,
+    char *err, size_t errlen);
+void dcsim_free(struct dcsim *d);
+
+/* The sim hooks (CTX is a struct dcsim). */
+double dcsim_follower_command(void *ctx, const struct sim_observation *obs);
+int dcsim_after_step(void *ctx, struct sim *s, const struct sim_observation *obs);
+
+/* 1 while the end couplers are latched. */
+int dcsim_coupled(const struct dcsim *d);
+
+#endif
