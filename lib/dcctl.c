@@ -294,7 +294,7 @@ dcctl_track(struct dcctl *c, const struct dcctl_input *in, double applied_N)
 		dcctl_start(c, in, isfinite(in->tb_force_N) ? in->tb_force_N :
 		    applied_N);
 		c->fresh = 0;
-	} else {
+	} else if (in->dt_s > 0) {
 		if (isfinite(in->tb_force_N))
 			c->fa_hat_N = in->tb_force_N;
 		else
@@ -318,8 +318,8 @@ dcctl_step(struct dcctl *c, const struct dcctl_input *in)
 
 	if (!c->started)
 		dcctl_start(c, in, isfinite(in->tb_force_N) ? in->tb_force_N : 0);
-	if (c->fresh)
-		c->fresh = 0;           /* nothing to advance yet */
+	if (c->fresh || !(in->dt_s > 0))
+		c->fresh = 0;           /* nothing to advance */
 	else {
 		double fa0 = c->fa_hat_N;
 		double fa_mean = lag_advance(&c->fa_hat_N, c->u_N, p->tau_s,
@@ -352,7 +352,8 @@ dcctl_step(struct dcctl *c, const struct dcctl_input *in)
 	    in->gap_ref_jerk_mps3 + p->c1_per_s * edd + p->c0_per_s2 * ed +
 	    p->k_per_s * s) + fr_dot);
 	/* ZOH: advance the feedforward by dt/2 (see the header). */
-	snap = (in->gap_ref_jerk_mps3 - c->ref_jerk_prev_mps3) / in->dt_s;
+	snap = in->dt_s > 0 ?
+	    (in->gap_ref_jerk_mps3 - c->ref_jerk_prev_mps3) / in->dt_s : 0;
 	c->ref_jerk_prev_mps3 = in->gap_ref_jerk_mps3;
 	u += 0.5 * in->dt_s * (m * (in->leader_jerk_mps3 -
 	    in->gap_ref_jerk_mps3 - p->tau_s * snap) + fr_dot);

@@ -94,7 +94,7 @@ struct dcctl_params {
 /* One observation, at the control rate. */
 struct dcctl_input {
 	double t_s;
-	double dt_s;                    /* since the last call, > 0 */
+	double dt_s;                    /* since the last call; <= 0: no advance */
 	double gap_meas_m;              /* measured gap (noisy) */
 	int gap_sensor;                 /* 1 inter-train, 0 GNSS, -1: ghat <= switch */
 	double leader_v_mps;            /* as received, brought to now */

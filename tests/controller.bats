@@ -290,3 +290,21 @@ below() {
 	assert_line "decouple_end=released mode=0 cmd=0 decoupling_time_s=3 impacts=2 max_impact_force_N=8500 first_impact_s=4"
 	assert_line "bad_process=-1"
 }
+
+# --- the T/B envelope ---
+
+@test "dcctl: the envelope is min(F, P/v) for traction and brake, the brake fading below 8 km/h" {
+	# MODEL.md s.4, 4 motor cars: 352 kN, 3.68 MW; brake 384 kN, 4.4 MW.
+	# Closed forms, relative 1e-12.
+	run -0 "$DC" envelope 80
+	assert_close "$(kv u_max_N)" "$(awk 'BEGIN { print 3.68e6 / (80 / 3.6) }')" 1e-12
+	assert_close "$(kv u_min_N)" "$(awk 'BEGIN { print -4.4e6 / (80 / 3.6) }')" 1e-12
+	run -0 "$DC" envelope 20
+	assert_close "$(kv u_max_N)" 352000 1e-12
+	assert_close "$(kv u_min_N)" -384000 1e-12
+	# 5 km/h: the brake at 5/8 of 384 kN.
+	run -0 "$DC" envelope 5
+	assert_close "$(kv u_min_N)" -240000 1e-12
+	run -0 "$DC" envelope 0
+	assert_close "$(kv u_min_N)" 0 0 1e-9
+}
