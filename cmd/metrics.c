@@ -17,7 +17,7 @@
 #include "opt.h"
 
 #define USAGE \
-	"usage: metrics [--label key=value]... [--jerk-cutoff hz] [--precision n]\n" \
+	"usage: metrics [--label key=value ...] [--jerk-cutoff hz] [--precision n]\n" \
 	"               [file]\n" \
 	"       metrics --help | --version\n"
 

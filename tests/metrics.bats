@@ -1,0 +1,265 @@
+#!/usr/bin/env bats
+# metrics: summaries of gapref and trainsim streams (INTERFACES.md,
+# MODEL.md sections 8-9).  The trainsim streams here are synthetic, made
+# with awk, so that every expected value is known in closed form.
+bats_require_minimum_version 1.5.0
+
+setup() {
+	load helper
+}
+
+synopsis_of_help() { "$BIN/$1" --help | sed 's/^usage: //' | tr -s ' \t\n' '   ' | sed 's/^ //; s/ $//'; }
+synopsis_of_man() {
+	mandoc -Tascii "$TOP/man/$1.1" | command col -b |
+		sed -n '/^SYNOPSIS/,/^DESCRIPTION/p' | sed '1d;$d' |
+		tr -s ' \t\n' '   ' | sed 's/^ //; s/ $//'
+}
+
+# A coupling run, 1 kHz, 0..70 s: the gap closes linearly and touches at
+# t = 50 s, when coupled becomes 1.  f1 accelerates as 0.3 cos(2 pi t)
+# before t = 30 s and 0.1 cos(2 pi t) after (a step of -0.2 m/s^2 at
+# t = 30 s, where both have zero slope).  The end coupler force is
+# 3 kN sin(2 pi t) once coupled, with one spike of -8 kN at t = 60 s.
+coupling_stream() {
+	awk 'BEGIN { pi = atan2(0, -1)
+		print "t_s,gap_m,gap_ref_m,coupled,end_coupler_force_N,f1_acc_mps2"
+		for (i = 0; i <= 70000; i++) { t = i / 1000
+			gap = t < 50 ? 1 - t / 50 : -0.001; c = t >= 50 ? 1 : 0
+			a = (t < 30 ? 0.3 : 0.1) * cos(2 * pi * t)
+			f = c ? 3000 * sin(2 * pi * t) : 0; if (i == 60000) f = -8000
+			printf "%.17g,%.17g,%.17g,%d,%.17g,%.17g\n", t, gap, gap, c, f, a } }'
+}
+
+# A decoupling run, 1 kHz, 0..80 s: coupled until t = 40 s, in contact
+# (gap -0.1 mm) until 40.5 s, then the gap oscillates, touching twice
+# (amplitudes 2 and 3 mm, contact force 2e6 N/m * gap, so 4 and 6 kN),
+# then opens.  A tension spike of 9 kN at t = 10 s while coupled.
+# f1 accelerates as 0.05 cos(pi t).
+decoupling_stream() {
+	awk 'BEGIN { pi = atan2(0, -1)
+		print "t_s,gap_m,coupled,end_coupler_force_N,f1_acc_mps2"
+		for (i = 0; i <= 80000; i++) { t = i / 1000
+			c = t < 40 ? 1 : 0
+			if (t < 40.5) gap = -0.0001
+			else if (t < 50.5) gap = 0.002 * sin(0.2 * pi * (t - 40.5))
+			else if (t < 60.5) gap = 0.003 * sin(0.2 * pi * (t - 40.5))
+			else gap = 0.01 + 0.001 * (t - 60.5)
+			f = gap <= 0 ? 2e6 * gap : 0; if (i == 10000) f = 9000
+			printf "%.17g,%.17g,%d,%.17g,%.17g\n", t, gap, c, f, 0.05 * cos(pi * t) } }'
+}
+
+# A sinusoidal acceleration AMP cos(2 pi F t) sampled every DT s (each
+# step jittered by +-JITTER of itself), coupling at t = 2 s, 0..4 s.
+sine_stream() {
+	awk -v amp="$1" -v f="$2" -v dt="$3" -v jit="$4" 'BEGIN { pi = atan2(0, -1); srand(7)
+		print "t_s,gap_m,coupled,end_coupler_force_N,f1_acc_mps2"
+		for (t = 0; t <= 4; t += dt * (1 + jit * (2 * rand() - 1)))
+			printf "%.17g,%.17g,%d,0,%.17g\n", t, (t < 2 ? 1 : 0), (t >= 2 ? 1 : 0), amp * cos(2 * pi * f * t) }'
+}
+
+@test "metrics: a gapref stream gives the absolute maxima" {
+	run -0 sh -c "'$BIN/gapref' --shape tanh --process couple --d0 34 --hr 0.082 --tm 60 2>/dev/null | '$BIN/metrics'"
+	assert_line --index 0 "max_gap_rate_mps,max_gap_acc_mps2,max_gap_jerk_mps3"
+	# Closed forms d0 hr/2, d0 hr^2 2/(3 sqrt 3), d0 hr^3 (MODEL.md s.3),
+	# sampled at 100 Hz: the rate and jerk peak on a sample (t = 90 s),
+	# 1e-12; the acceleration peak is between samples, 1e-6.
+	assert_close "$(echo "$output" | col max_gap_rate_mps)" 1.394 1e-12
+	assert_close "$(echo "$output" | col max_gap_acc_mps2)" 0.087994339364181676 1e-6
+	assert_close "$(echo "$output" | col max_gap_jerk_mps3)" 0.018746512 1e-12
+}
+
+@test "metrics: --label columns come first, in order, quoted where needed" {
+	run -0 sh -c "'$BIN/gapref' --shape exp --process couple 2>/dev/null | '$BIN/metrics' --label shape=exp --label note='a, b' --label rg_mm=-5"
+	assert_line --index 0 "shape,note,rg_mm,max_gap_rate_mps,max_gap_acc_mps2,max_gap_jerk_mps3"
+	assert_line --index 1 --regexp '^exp,"a, b",-5,1\.36'
+	run -0 python3 -c 'import csv,sys; r=list(csv.DictReader(sys.stdin)); print(r[0]["note"], r[0]["rg_mm"])' <<<"$output"
+	assert_output "a, b -5"
+}
+
+@test "metrics: a coupling run: coupling time, forces, acceleration and jerk" {
+	coupling_stream >"$BATS_TEST_TMPDIR/c.csv"
+	run -0 "$BIN/metrics" "$BATS_TEST_TMPDIR/c.csv"
+	assert_line --index 0 "coupling_time_s,decoupling_time_s,max_end_coupler_force_N,max_acc_mps2,max_jerk_mps3,max_acc_10s_mps2,max_jerk_10s_mps3,impacts,max_impact_force_N"
+	# The first row with coupled = 1 is t = 50 s exactly.
+	[ "$(echo "$output" | col coupling_time_s)" = 50 ]
+	# No decoupling: no decoupling time, no impacts (empty fields).
+	[ "$(echo "$output" | col decoupling_time_s)" = "" ]
+	[ "$(echo "$output" | col impacts)" = "" ]
+	[ "$(echo "$output" | col max_impact_force_N)" = "" ]
+	# The -8 kN spike, as a magnitude; exact.
+	[ "$(echo "$output" | col max_end_coupler_force_N)" = 8000 ]
+	# |a| peaks at 0.3 over the run (t = 0) and 0.1 in [50, 60] s; 1e-9.
+	assert_close "$(echo "$output" | col max_acc_mps2)" 0.3 1e-9
+	assert_close "$(echo "$output" | col max_acc_10s_mps2)" 0.1 1e-9
+	# Within 10 s of coupling the jerk is the filtered sine's:
+	# 0.1 * 2 pi * 1 / sqrt(1 + (1/10)^4) (jerk.h); 1e-3 relative.
+	assert_close "$(echo "$output" | col max_jerk_10s_mps3)" "$(awk 'BEGIN { print 0.1 * 2 * atan2(0, -1) / sqrt(1 + 1e-4) }')" 1e-3
+	# Over the run it is the filter's answer to the -0.2 m/s^2 step,
+	# D w exp(-pi/4) = 0.2 * 20 pi * exp(-pi/4) = 5.733 (jerk.h), plus at
+	# most 0.1 * 2 pi * sin(2 pi * 0.018) of the sine: 2 %.
+	assert_close "$(echo "$output" | col max_jerk_mps3)" "$(awk 'BEGIN { pi = atan2(0, -1); print 0.2 * 20 * pi * exp(-pi / 4) }')" 0.02
+}
+
+@test "metrics: a decoupling run: decoupling time, impacts and their force" {
+	decoupling_stream >"$BATS_TEST_TMPDIR/d.csv"
+	run -0 "$BIN/metrics" "$BATS_TEST_TMPDIR/d.csv"
+	# Stream starts coupled: no coupling time.
+	[ "$(echo "$output" | col coupling_time_s)" = "" ]
+	# Released at 40 s, in contact until 40.5 s: the first gap > 0 is at
+	# the next sample, 40.501 s (1e-12).
+	assert_close "$(echo "$output" | col decoupling_time_s)" 40.501 1e-12
+	# Two separate contacts after decoupling, the larger 6 kN (1e-9).
+	[ "$(echo "$output" | col impacts)" = 2 ]
+	assert_close "$(echo "$output" | col max_impact_force_N)" 6000 1e-9
+	# The largest force of the run is the 9 kN tension spike, exact.
+	[ "$(echo "$output" | col max_end_coupler_force_N)" = 9000 ]
+	# a = 0.05 cos(pi t): |a| 0.05 (1e-9); jerk 0.05 pi / sqrt(1 + 0.05^4)
+	# over the run and within 10 s of decoupling (1e-3).
+	j=$(awk 'BEGIN { print 0.05 * atan2(0, -1) / sqrt(1 + 0.05 ^ 4) }')
+	assert_close "$(echo "$output" | col max_acc_mps2)" 0.05 1e-9
+	assert_close "$(echo "$output" | col max_acc_10s_mps2)" 0.05 1e-9
+	assert_close "$(echo "$output" | col max_jerk_mps3)" "$j" 1e-3
+	assert_close "$(echo "$output" | col max_jerk_10s_mps3)" "$j" 1e-3
+}
+
+@test "metrics: a decoupling without any later contact has 0 impacts" {
+	awk 'BEGIN { print "t_s,gap_m,coupled,end_coupler_force_N,f1_acc_mps2"
+		for (i = 0; i <= 100; i++) { t = i / 10; printf "%.17g,%.17g,%d,0,0\n", t, t < 5 ? 0 : t - 5, t < 3 ? 1 : 0 } }' >"$BATS_TEST_TMPDIR/n.csv"
+	run -0 "$BIN/metrics" "$BATS_TEST_TMPDIR/n.csv"
+	assert_close "$(echo "$output" | col decoupling_time_s)" 5.1 1e-12
+	[ "$(echo "$output" | col impacts)" = 0 ]
+	[ "$(echo "$output" | col max_impact_force_N)" = 0 ]
+}
+
+@test "metrics: a run without events leaves the event fields empty" {
+	printf 't_s,gap_m,coupled,end_coupler_force_N,f1_acc_mps2\n0,1,0,0,0.1\n1,1,0,0,-0.2\n' >"$BATS_TEST_TMPDIR/e.csv"
+	run -0 "$BIN/metrics" "$BATS_TEST_TMPDIR/e.csv"
+	# Fields: no events (empty), force 0, |a| 0.2, then the jerk: the
+	# filter starts at rest and after 1 s of the ramp from 0.1 to -0.2
+	# has settled on its slope, 0.3 m/s^3 (decay exp(-zeta w t) = e^-44;
+	# tolerance 1e-9).
+	[ "$(echo "$output" | sed -n 2p | cut -d, -f1-4,6-)" = ",,0,0.20000000000000001,,,," ]
+	assert_close "$(echo "$output" | col max_jerk_mps3)" 0.3 1e-9
+}
+
+@test "metrics: jerk of a sinusoid at the cutoff, and with jittered sampling" {
+	# At f = fc the jerk is 2 pi f A / sqrt 2 (jerk.h); 1e-3 relative.
+	sine_stream 0.2 10 0.0002 0 >"$BATS_TEST_TMPDIR/s.csv"
+	run -0 "$BIN/metrics" --jerk-cutoff 10 "$BATS_TEST_TMPDIR/s.csv"
+	assert_close "$(echo "$output" | col max_jerk_10s_mps3)" "$(awk 'BEGIN { print 0.2 * 20 * atan2(0, -1) / sqrt(2) }')" 1e-3
+	# The same stream with a 40 Hz cutoff: 2 pi f A / sqrt(1 + 1/256).
+	run -0 "$BIN/metrics" --jerk-cutoff 40 "$BATS_TEST_TMPDIR/s.csv"
+	assert_close "$(echo "$output" | col max_jerk_10s_mps3)" "$(awk 'BEGIN { print 0.2 * 20 * atan2(0, -1) / sqrt(1 + 1 / 256) }')" 1e-3
+	# 2 Hz sampled at 2 ms +-50 % (non-uniform), default 10 Hz cutoff:
+	# 2 pi 2 A / sqrt(1 + 0.2^4); 1e-3 relative.
+	sine_stream 0.1 2 0.002 0.5 >"$BATS_TEST_TMPDIR/j.csv"
+	run -0 "$BIN/metrics" "$BATS_TEST_TMPDIR/j.csv"
+	assert_close "$(echo "$output" | col max_jerk_10s_mps3)" "$(awk 'BEGIN { print 0.1 * 4 * atan2(0, -1) / sqrt(1 + 0.0016) }')" 1e-3
+}
+
+@test "metrics: constant memory: a 100 times longer stream needs no more memory" {
+	small=$( { /usr/bin/time -f '%M' sh -c "'$BIN/gapref' --shape exp --process couple --dt 0.01 2>/dev/null | '$BIN/metrics' >/dev/null"; } 2>&1 | tail -n 1)
+	big=$( { /usr/bin/time -f '%M' sh -c "'$BIN/gapref' --shape exp --process couple --dt 0.0001 2>/dev/null | '$BIN/metrics' >/dev/null"; } 2>&1 | tail -n 1)
+	# Peak resident set (kB) of the last process, metrics; within 512 kB.
+	echo "small $small kB, big $big kB"
+	[ "$big" -le $((small + 512)) ]
+}
+
+@test "metrics: bad data exits 1 naming file, line and column" {
+	f="$BATS_TEST_TMPDIR/bad.csv"
+	printf 't_s,gap_rate_mps,gap_acc_mps2,gap_jerk_mps3\n0,0,0,0\n0.5,0,0,0\n0.5,0,0,0\n' >"$f"
+	run -1 "$BIN/metrics" "$f"
+	assert_output "metrics: $f:4: t_s: time does not increase: '0.5'"
+	printf 't_s,gap_rate_mps,gap_acc_mps2,gap_jerk_mps3\n1,0,0,0\n0.5,0,0,0\n' >"$f"
+	run -1 "$BIN/metrics" "$f"
+	assert_output "metrics: $f:3: t_s: time does not increase: '0.5'"
+	printf 't_s,gap_m,coupled,end_coupler_force_N,f1_acc_mps2\n0,1,0,0,0\n1,1,2,0,0\n' >"$f"
+	run -1 "$BIN/metrics" "$f"
+	assert_output "metrics: $f:3: coupled: must be 0 or 1: '2'"
+	printf 't_s,gap_m,coupled,end_coupler_force_N,f1_acc_mps2\n0,1,0,0,nan\n' >"$f"
+	run -1 "$BIN/metrics" "$f"
+	assert_output "metrics: $f:2: f1_acc_mps2: not finite: 'nan'"
+	printf 't_s,gap_m,coupled,end_coupler_force_N,f1_acc_mps2\n0,1,0,-inf,0\n' >"$f"
+	run -1 "$BIN/metrics" "$f"
+	assert_output "metrics: $f:2: end_coupler_force_N: not finite: '-inf'"
+	printf 't_s,gap_rate_mps,gap_acc_mps2,gap_jerk_mps3\n0,x,0,0\n' >"$f"
+	run -1 "$BIN/metrics" "$f"
+	assert_output "metrics: $f:2: gap_rate_mps: not a number: 'x'"
+	printf 't_s,gap_rate_mps,gap_acc_mps2,gap_jerk_mps3\n0,,0,0\n' >"$f"
+	run -1 "$BIN/metrics" "$f"
+	assert_output "metrics: $f:2: gap_rate_mps: empty field: ''"
+	printf 't_s,gap_m,coupled,end_coupler_force_N\n0,1,0,0\n' >"$f"
+	run -1 "$BIN/metrics" "$f"
+	assert_output "metrics: $f:1: f1_acc_mps2: missing column (a trainsim stream needs it)"
+	printf 't_s,gap_m\n0,1\n' >"$f"
+	run -1 "$BIN/metrics" "$f"
+	assert_output "metrics: $f:1: gap_rate_mps: missing column (neither a gapref nor a trainsim stream)"
+	printf 't_s,gap_rate_mps,gap_acc_mps2,gap_jerk_mps3\n' >"$f"
+	run -1 "$BIN/metrics" "$f"
+	assert_output --partial "no data rows"
+	run -1 "$BIN/metrics" </dev/null
+	assert_output --partial "metrics: <stdin>: empty input"
+	printf 't_s,gap_rate_mps,gap_acc_mps2,gap_jerk_mps3\n0,"1,0,0\n' >"$f"
+	run -1 "$BIN/metrics" "$f"
+	assert_output --partial "unterminated quoted field"
+	printf 't_s,gap_rate_mps,gap_acc_mps2,gap_jerk_mps3\n0,1,0\n' >"$f"
+	run -1 "$BIN/metrics" "$f"
+	assert_output --partial "metrics: $f:2: expected 4 fields, found 3"
+	run -1 "$BIN/metrics" "$BATS_TEST_TMPDIR/none.csv"
+	assert_output --partial "none.csv: No such file or directory"
+}
+
+@test "metrics: bad options exit 2 naming the option" {
+	run -2 "$BIN/metrics" --label 1x=3
+	assert_output --partial "metrics: --label: key must start with a letter: '1x=3'"
+	run -2 "$BIN/metrics" --label shape
+	assert_output --partial "metrics: --label: not key=value: 'shape'"
+	run -2 "$BIN/metrics" --label a=1 --label a=2
+	assert_output --partial "metrics: --label: duplicate key: 'a=2'"
+	run -2 "$BIN/metrics" --label impacts=3
+	assert_output --partial "metrics: --label: key is a metric's column: 'impacts=3'"
+	run -2 "$BIN/metrics" --jerk-cutoff 0
+	assert_output --partial "metrics: --jerk-cutoff: must be in (0, 1000000000]: '0'"
+	run -2 "$BIN/metrics" --jerk-cutoff ten
+	assert_output --partial "metrics: --jerk-cutoff: not a finite number: 'ten'"
+	run -2 "$BIN/metrics" --precision 0
+	assert_output --partial "metrics: --precision: must be in [1, 17]: '0'"
+	run -2 "$BIN/metrics" a.csv b.csv
+	assert_output --partial "metrics: b.csv: extra operand"
+	run -2 "$BIN/metrics" --window 5
+	assert_output --partial "metrics: --window: unknown option"
+	assert_output --partial "usage: metrics"
+}
+
+@test "metrics: writing to /dev/full exits 1" {
+	run -1 sh -c "'$BIN/gapref' --shape exp --process couple 2>/dev/null | '$BIN/metrics' >/dev/full"
+	assert_output "metrics: write error: No space left on device"
+}
+
+@test "metrics: output reads in python csv, gnuplot and datamash" {
+	coupling_stream | "$BIN/metrics" --label case=c1 >"$BATS_TEST_TMPDIR/m.csv"
+	decoupling_stream | "$BIN/metrics" --label case=d1 | sed 1d >>"$BATS_TEST_TMPDIR/m.csv"
+	run -0 python3 -c 'import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); print(len(r), r[0]["coupling_time_s"], r[1]["impacts"], repr(r[0]["impacts"]))' "$BATS_TEST_TMPDIR/m.csv"
+	assert_output "2 50 2 ''"
+	run -0 datamash -H -t, max max_end_coupler_force_N <"$BATS_TEST_TMPDIR/m.csv"
+	[ "$(echo "$output" | tail -n 1)" = 9000 ]
+	run -0 gnuplot -e "set datafile separator comma; stats '$BATS_TEST_TMPDIR/m.csv' using 4 nooutput; print STATS_max"
+	[ "$output" = 9000.0 ]
+}
+
+@test "metrics: --help is the man page's synopsis, --version the version" {
+	run -0 "$BIN/metrics" --help
+	assert_line --index 0 --partial "usage: metrics"
+	[ "$(synopsis_of_help metrics)" = "$(synopsis_of_man metrics)" ]
+	run -0 "$BIN/metrics" --version
+	assert_output --regexp '^metrics [0-9]+\.[0-9]+\.[0-9]+$'
+}
+
+@test "metrics: the man page's examples run" {
+	mandoc -Tascii "$TOP/man/metrics.1" | command col -b | sed -n '/^EXAMPLES/,/^SEE ALSO/p' |
+		sed -n 's/^[[:space:]]*\$ //p' >"$BATS_TEST_TMPDIR/ex.sh"
+	[ "$(wc -l <"$BATS_TEST_TMPDIR/ex.sh")" -ge 2 ]
+	run -0 env PATH="$BIN:$PATH" sh -e "$BATS_TEST_TMPDIR/ex.sh"
+	assert_output --partial "tanh,1.39"
+	assert_output --partial "exp,1.363"
+}
