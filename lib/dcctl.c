@@ -177,6 +177,17 @@ dcctl_init(struct dcctl *c, const struct dcctl_params *p)
 	c->max_excess_N = 0;
 }
 
+/* Which sensor measured this sample (1: the inter-train sensor). */
+static int
+sensor_near(const struct dcctl *c, const struct dcctl_input *in)
+{
+	if (in->gap_sensor == DCCTL_SENSOR_GNSS)
+		return 0;
+	if (in->gap_sensor == DCCTL_SENSOR_INTERTRAIN)
+		return 1;
+	return c->gap_hat_m <= c->p.filter_switch_gap_m;
+}
+
 void
 dcctl_start(struct dcctl *c, const struct dcctl_input *in, double fa_now_N)
 {
@@ -184,9 +195,8 @@ dcctl_start(struct dcctl *c, const struct dcctl_input *in, double fa_now_N)
 
 	if (!c->tracking) {
 		/* No filtered estimate yet: start at the measurement. */
-		c->gap_hat_m = in->gap_meas_m;
-		c->gap_near = in->gap_sensor >= 0 ? in->gap_sensor > 0 :
-		    in->gap_meas_m <= c->p.filter_switch_gap_m;
+		c->gap_hat_m = in->gap_meas_m;  /* sensor_near reads it */
+		c->gap_near = sensor_near(c, in);
 		c->gap_var_m2 = c->gap_near ?
 		    c->p.meas_std_near_m * c->p.meas_std_near_m :
 		    c->p.meas_std_far_m * c->p.meas_std_far_m;
@@ -217,15 +227,6 @@ lag_advance(double *fa, double u, double tau, double dt)
 
 	*fa = u + (*fa - u) * decay;
 	return mean;
-}
-
-/* Which sensor measured this sample (1: the inter-train sensor). */
-static int
-sensor_near(const struct dcctl *c, const struct dcctl_input *in)
-{
-	if (in->gap_sensor >= 0)
-		return in->gap_sensor > 0;
-	return c->gap_hat_m <= c->p.filter_switch_gap_m;
 }
 
 /* Step 3: the complementary gap filter as a Kalman filter (header). */

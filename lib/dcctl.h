@@ -91,12 +91,23 @@ struct dcctl_params {
 	struct dcctl_envelope env;
 };
 
+/*
+ * Which sensor measured gap_meas_m.  AUTO (0, what a zeroed input gives):
+ * the controller decides by its own estimate (ghat <= filter_switch_gap_m:
+ * inter-train).
+ */
+enum dcctl_gap_sensor {
+	DCCTL_SENSOR_AUTO = 0,
+	DCCTL_SENSOR_GNSS = 1,
+	DCCTL_SENSOR_INTERTRAIN = 2
+};
+
 /* One observation, at the control rate. */
 struct dcctl_input {
 	double t_s;
 	double dt_s;                    /* since the last call; <= 0: no advance */
 	double gap_meas_m;              /* measured gap (noisy) */
-	int gap_sensor;                 /* 1 inter-train, 0 GNSS, -1: ghat <= switch */
+	int gap_sensor;                 /* enum dcctl_gap_sensor; 0: auto */
 	double leader_v_mps;            /* as received, brought to now */
 	double leader_a_mps2;
 	double leader_jerk_mps3;        /* 0 when not transmitted */

@@ -506,7 +506,8 @@ main(int argc, char **argv)
 		in.t_s = t;
 		in.dt_s = dt_ctl;
 		in.gap_meas_m = xr - fol.x_m + sensors_gap_error(&sn, t, gap);
-		in.gap_sensor = sensor_known ? sn.regime == 0 : -1;
+		in.gap_sensor = !sensor_known ? DCCTL_SENSOR_AUTO :
+		    sn.regime ? DCCTL_SENSOR_GNSS : DCCTL_SENSOR_INTERTRAIN;
 		in.leader_v_mps = vr;
 		in.leader_a_mps2 = ar;
 		in.leader_jerk_mps3 = cm.have_latest ? cm.latest.jerk_mps3 : jl;
