@@ -263,3 +263,30 @@ sine_stream() {
 	assert_output --partial "tanh,1.39"
 	assert_output --partial "exp,1.363"
 }
+
+@test "examples/table2.sh prints the article's Table 2" {
+	run -0 --separate-stderr sh "$TOP/examples/table2.sh"
+	assert_line --index 0 "shape,max_gap_rate_mps,max_gap_acc_mps2,max_gap_jerk_mps3"
+	tanh=$(echo "$output" | grep '^tanh,')
+	exp=$(echo "$output" | grep '^exp,')
+	# Article Table 2, tanh: 1.39 m/s, 0.09 m/s^2, 0.02 m/s^3 (two digits,
+	# so half a unit of the last digit); exp: 1.363 m/s (0.0005 m/s).
+	assert_close "$(echo "$tanh" | cut -d, -f2)" 1.39 0 0.005
+	assert_close "$(echo "$tanh" | cut -d, -f3)" 0.09 0 0.005
+	assert_close "$(echo "$tanh" | cut -d, -f4)" 0.02 0 0.005
+	assert_close "$(echo "$exp" | cut -d, -f2)" 1.363 0 0.0005
+	# The exp acceleration is amax itself (MODEL.md s.3).
+	assert_close "$(echo "$exp" | cut -d, -f3)" 0.2175 1e-12
+	[[ "$stderr" == *"implied d0 34.07"* ]]
+}
+
+@test "examples/figure5.sh draws a PNG, or says gnuplot is missing" {
+	run -0 sh "$TOP/examples/figure5.sh" "$BATS_TEST_TMPDIR/f5.png"
+	assert_output --partial "wrote $BATS_TEST_TMPDIR/f5.png"
+	# PNG signature, and more than an empty canvas.
+	[ "$(head -c 8 "$BATS_TEST_TMPDIR/f5.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]
+	[ "$(wc -c <"$BATS_TEST_TMPDIR/f5.png")" -gt 20000 ]
+	run -0 env GNUPLOT=/nonexistent/gnuplot sh "$TOP/examples/figure5.sh" "$BATS_TEST_TMPDIR/none.png"
+	assert_output --partial "not found; install gnuplot"
+	[ ! -e "$BATS_TEST_TMPDIR/none.png" ]
+}
