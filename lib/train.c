@@ -430,6 +430,165 @@ train_hold_force(const struct train *tr, double v_mps, double x_front_m,
 	}
 }
 
+/* Solves A*x = b (dimension N, A row-major, overwritten) by Gaussian
+ * elimination with partial pivoting; x in b.  Returns 0, -1 when singular. */
+static int
+solve_dense(double *A, double *b, int N)
+{
+	int i, j, k;
+
+	for (k = 0; k < N; k++) {
+		int piv = k;
+
+		for (i = k + 1; i < N; i++)
+			if (fabs(A[i * N + k]) > fabs(A[piv * N + k]))
+				piv = i;
+		if (A[piv * N + k] == 0.0)
+			return -1;
+		if (piv != k) {
+			for (j = 0; j < N; j++) {
+				double t = A[k * N + j];
+
+				A[k * N + j] = A[piv * N + j];
+				A[piv * N + j] = t;
+			}
+			{
+				double t = b[k];
+
+				b[k] = b[piv];
+				b[piv] = t;
+			}
+		}
+		for (i = k + 1; i < N; i++) {
+			double f = A[i * N + k] / A[k * N + k];
+
+			for (j = k; j < N; j++)
+				A[i * N + j] -= f * A[k * N + j];
+			b[i] -= f * b[k];
+		}
+	}
+	for (i = N - 1; i >= 0; i--) {
+		double acc = b[i];
+
+		for (j = i + 1; j < N; j++)
+			acc -= A[i * N + j] * b[j];
+		b[i] = acc / A[i * N + i];
+	}
+	return 0;
+}
+
+#define SETTLE_N 21     /* unknowns per car: all positions and the spins */
+
+/* State index of unknown J of car I. */
+static size_t
+settle_index(const struct train *tr, int i, int j)
+{
+	size_t ii = (size_t)i;
+
+	if (j == 20)
+		return tr->o_bx + ii;
+	if (j == 0)
+		return tr->o_bz + ii;
+	if (j == 1)
+		return tr->o_bth + ii;
+	if (j < 8) {
+		size_t f = 2 * ii + (size_t)((j - 2) / 3);
+		int c = (j - 2) % 3;
+
+		return (c == 0 ? tr->o_fx : c == 1 ? tr->o_fz : tr->o_fth) + f;
+	}
+	if (j < 16) {
+		size_t w = 4 * ii + (size_t)((j - 8) / 2);
+
+		return ((j - 8) % 2 == 0 ? tr->o_wx : tr->o_wz) + w;
+	}
+	return tr->o_om + 4 * ii + (size_t)(j - 16);
+}
+
+/* Residual R of unknown J of car I: its acceleration minus the target. */
+static double
+settle_residual(const struct train *tr, const double *dydt, const double *acc, int i, int j)
+{
+	size_t k = settle_index(tr, i, j);
+	int is_x = j == 20 || (j >= 2 && j < 8 && (j - 2) % 3 == 0) ||
+	    (j >= 8 && j < 16 && (j - 8) % 2 == 0);
+
+	if (j >= 16 && j < 20)
+		return dydt[k] - acc[i] / tr->r[4 * (size_t)i + (size_t)(j - 16)];
+	return dydt[tr->o_v + k] - (is_x ? acc[i] : 0.0);
+}
+
+/*
+ * Static equilibrium of every car at the accelerations ACC (per car), by
+ * Newton's method on the 21 unknowns of each car (block Jacobi: the
+ * Jacobian of each car's block by finite differences, the same unknown of
+ * every other car perturbed at once, so a car's own coupler stiffness is
+ * in its block and only the coupling to its neighbours is left to the
+ * iteration, a contraction as the couplers are softer than the
+ * suspensions).  Converges to 1e-11 m/s^2 in a few iterations.
+ */
+static int
+settle(struct train *tr, double *y, const double *acc, char *err, size_t errlen)
+{
+	static const double h[SETTLE_N] = { 1e-8, 1e-9, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8,
+	    1e-8, 1e-9, 1e-8, 1e-9, 1e-8, 1e-9, 1e-8, 1e-9, 1e-5, 1e-5, 1e-5, 1e-5, 1e-8 };
+	int n = tr->n, it, i, j, k, rc = 0;
+	double *r0 = calloc(tr->dim, sizeof *r0), *r1 = calloc(tr->dim, sizeof *r1);
+	double *J = calloc((size_t)n * SETTLE_N * SETTLE_N, sizeof *J);
+	double *b = calloc((size_t)n * SETTLE_N, sizeof *b);
+
+	if (!r0 || !r1 || !J || !b) {
+		snprintf(err, errlen, "equilibrium: out of memory");
+		rc = -1;
+		goto out;
+	}
+	for (it = 0; it < 40; it++) {
+		double rmax = 0.0;
+
+		train_rhs(0.0, y, r0, tr);
+		for (i = 0; i < n; i++)
+			for (j = 0; j < SETTLE_N; j++) {
+				double rv = settle_residual(tr, r0, acc, i, j);
+
+				b[i * SETTLE_N + j] = -rv;
+				if (fabs(rv) > rmax)
+					rmax = fabs(rv);
+			}
+		if (rmax < 1e-11)
+			break;
+		for (j = 0; j < 2 * SETTLE_N; j++) {
+			int col = j % SETTLE_N, parity = j / SETTLE_N;
+
+			for (i = parity; i < n; i += 2)
+				y[settle_index(tr, i, col)] += h[col];
+			train_rhs(0.0, y, r1, tr);
+			for (i = parity; i < n; i += 2) {
+				y[settle_index(tr, i, col)] -= h[col];
+				for (k = 0; k < SETTLE_N; k++)
+					J[((size_t)i * SETTLE_N + (size_t)k) * SETTLE_N + (size_t)col] =
+					    (settle_residual(tr, r1, acc, i, k) -
+					    settle_residual(tr, r0, acc, i, k)) / h[col];
+			}
+		}
+		for (i = 0; i < n; i++) {
+			if (solve_dense(J + (size_t)i * SETTLE_N * SETTLE_N, b + (size_t)i * SETTLE_N,
+			    SETTLE_N) < 0) {
+				snprintf(err, errlen, "equilibrium: car %d: singular Jacobian", i + 1);
+				rc = -1;
+				goto out;
+			}
+			for (j = 0; j < SETTLE_N; j++)
+				y[settle_index(tr, i, j)] += b[i * SETTLE_N + j];
+		}
+	}
+out:
+	free(r0);
+	free(r1);
+	free(J);
+	free(b);
+	return rc;
+}
+
 int
 train_equilibrium(struct train *tr, double *y, double v_mps, double x_front_m,
     double gap_m, const double fa_N[2], char *err, size_t errlen)
@@ -437,7 +596,6 @@ train_equilibrium(struct train *tr, double *y, double v_mps, double x_front_m,
 	int n = tr->n, i, k, seg0, open = tr->end_coupler >= 0 &&
 	    tr->end_mode == TRAIN_COUPLER_COMPRESSION_ONLY;
 	double *e = tr->s_sin_b, *xb = tr->s_cos_b, *fc = tr->s_curve, *tb = tr->s_tb_car;
-	double acc[2] = { 0.0, 0.0 };
 
 	if (open && !(gap_m > 0.0)) {
 		snprintf(err, errlen, "an open end coupler needs a positive gap (got %.17g m)",
@@ -470,9 +628,6 @@ train_equilibrium(struct train *tr, double *y, double v_mps, double x_front_m,
 			fc[i] = a;          /* acceleration of car i, for now */
 		seg0 = seg1;
 	}
-	acc[0] = fc[0];
-	acc[1] = fc[n - 1];
-	(void)acc;
 
 	/* Coupler forces down the chain: F_c = F_{c-1} + F_ext,i - m_eff,i*a. */
 	{
@@ -585,9 +740,9 @@ train_equilibrium(struct train *tr, double *y, double v_mps, double x_front_m,
 		y[tr->o_v + tr->o_fx + (size_t)i] = v_mps;
 	for (i = 0; i < 4 * n; i++)
 		y[tr->o_v + tr->o_wx + (size_t)i] = v_mps;
-	(void)err;
-	(void)errlen;
-	return 0;
+	/* Balance what the force chain left out (pitch moments of the
+	 * longitudinal forces, their load transfer, the rail's irregularity). */
+	return settle(tr, y, fc, err, errlen);
 }
 
 double
