@@ -534,14 +534,14 @@ main(int argc, char *argv[])
 		consist_free(&base);
 		base = cons;
 	}
+	if (two == 2 && dynamic_setup(&ref, &dp, &cfg, process, rg_given,
+	    duration_given, argc > 0 ? argv[0] : "-") < 0)
+		return 1;
 	if (track_file ? track_read(&track, track_file, msg, sizeof msg) :
 	    default_track(&track, cfg.start_m, 1.2 * cfg.speed_mps * cfg.duration_s + 1000.0,
 	    msg, sizeof msg))
 		errx(1, "%s", msg);
 	cfg.irregularity_seed = rngstream_seed(seed, RNGSTREAM_TRACK);
-	if (two == 2 && dynamic_setup(&ref, &dp, &cfg, process, rg_given,
-	    duration_given, argc > 0 ? argv[0] : "-") < 0)
-		return 1;
 	if (sim_init(&s, &p, &base, &track, &cfg, msg, sizeof msg) < 0)
 		errx(1, "%s", msg);
 	o->full = full;

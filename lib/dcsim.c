@@ -204,8 +204,9 @@ dcsim_follower_command(void *ctx, const struct sim_observation *o)
 	memset(&msg, 0, sizeof(msg));
 	msg.t_sent_s = o->t_s;
 	msg.x_m = o->leader_rear_x_m;
-	msg.v_mps = o->leader_v_mps;
-	msg.a_mps2 = isfinite(o->leader_acc_mps2) ? o->leader_acc_mps2 : 0.0;
+	/* The leader reports the motion of its rear end (the joint). */
+	msg.v_mps = o->leader_rear_v_mps;
+	msg.a_mps2 = isfinite(o->leader_rear_acc_mps2) ? o->leader_rear_acc_mps2 : 0.0;
 	msg.tb_N = o->leader_command_N;
 	if (!d->comms.have_latest && d->comms.n_sent == 0) {
 		struct comms_msg pre = msg;

@@ -169,9 +169,10 @@ opt_label(const char *name, const char *arg, char *buf, size_t buflen,
 	if (!(isalpha((unsigned char)buf[0]) || buf[0] == '_'))
 		return fail(err, errlen, name, "key must start with a letter", arg);
 	for (i = 0; buf[i] != '\0'; i++)
-		if (!(isalnum((unsigned char)buf[i]) || buf[i] == '_'))
+		if (!(isalnum((unsigned char)buf[i]) || buf[i] == '_' ||
+		    buf[i] == '.'))
 			return fail(err, errlen, name,
-			    "key may hold only letters, digits and '_'", arg);
+			    "key may hold only letters, digits, '_' and '.'", arg);
 	*key = buf;
 	*value = eq + 1;
 	return 0;

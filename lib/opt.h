@@ -37,7 +37,7 @@ int opt_choice(const char *name, const char *arg, const char *const *words,
     int *out, char *err, size_t errlen);
 
 /*
- * Parses a "key=value" label (key: [A-Za-z_][A-Za-z0-9_]*; value: any
+ * Parses a "key=value" label (key: [A-Za-z_][A-Za-z0-9_.]*; value: any
  * text).  KEY and VALUE point into ARG's copy in BUF (BUFLEN bytes).
  */
 int opt_label(const char *name, const char *arg, char *buf, size_t buflen,

@@ -175,6 +175,8 @@ sim_observe(struct sim *s, struct sim_observation *o, int full)
 	o->leader_rear_x_m = train_rear_face_m(tr, s->y, last);
 	o->leader_v_mps = train_car_v(tr, s->y, 0);
 	o->leader_acc_mps2 = full ? train_car_acc(tr, s->dydt, 0) : NAN;
+	o->leader_rear_v_mps = train_car_v(tr, s->y, last);
+	o->leader_rear_acc_mps2 = full ? train_car_acc(tr, s->dydt, last) : NAN;
 	o->leader_command_N = s->leader_command_N;
 	o->leader_applied_N = train_applied_tb(tr, s->y, 0);
 	o->leader_mass_kg = tr->mass_kg[0];

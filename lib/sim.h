@@ -53,6 +53,8 @@ struct sim_observation {
 	double leader_rear_x_m;     /* rear coupler face of the leader's last car */
 	double leader_v_mps;        /* the leader's first car */
 	double leader_acc_mps2;
+	double leader_rear_v_mps;   /* the leader's last car (at the joint) */
+	double leader_rear_acc_mps2;
 	double follower_front_x_m;  /* front coupler face of the follower's first car */
 	double follower_v_mps;      /* the follower's first car (f1) */
 	double follower_acc_mps2;
