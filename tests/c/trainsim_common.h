@@ -13,7 +13,7 @@
 #include "sim.h"
 #include "track.h"
 
-static int
+static inline int
 level_track(struct track *t, double grade_permille)
 {
 	double x[2] = { 0.0, 50000.0 }, g[2] = { grade_permille, grade_permille };
@@ -27,7 +27,7 @@ level_track(struct track *t, double grade_permille)
 	return 0;
 }
 
-static void
+static inline void
 default_config(struct sim_config *cfg)
 {
 	memset(cfg, 0, sizeof *cfg);
