@@ -328,7 +328,7 @@ main(int argc, char *argv[])
 	memset(&cfg, 0, sizeof cfg);
 	cfg.start_m = 5000.0;
 	cfg.duration_s = 180.0;
-	cfg.dt_s = 1e-3;
+	cfg.dt_s = 2e-3;        /* RK4; doc/convergence.md */
 	cfg.rate_hz = 100.0;
 	cfg.irregularity = 1;
 	dcsim_params_default(&dp);
