@@ -8,6 +8,7 @@
 #include <err.h>
 #include <errno.h>
 #include <getopt.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -52,7 +53,12 @@ write_or_die(struct csvout *out, int status)
 		errx(1, "%s", out->err[0] ? out->err : "write error");
 }
 
-static void
+/*
+ * Writes the row of P; returns -1 (nothing written) when a result is not
+ * finite (parameters so large that Eqs 2-4 overflow), for the caller to
+ * say where.
+ */
+static int
 write_row(struct csvout *out, const struct d0_params *p)
 {
 	struct d0_result r;
@@ -65,11 +71,15 @@ write_row(struct csvout *out, const struct d0_params *p)
 	res[2] = r.de2_m;
 	res[3] = r.d0_m;
 	res[4] = r.d0_rounded_m;
+	for (i = 0; i < NRESULTS; i++)
+		if (!isfinite(res[i]))
+			return -1;
 	for (i = 0; i < D0_NPARAMS; i++)
 		write_or_die(out, csvout_num(out, p->v[i]));
 	for (i = 0; i < NRESULTS; i++)
 		write_or_die(out, csvout_num(out, res[i]));
 	write_or_die(out, csvout_end_row(out));
+	return 0;
 }
 
 static int
@@ -135,7 +145,10 @@ run_file(struct csvout *out, const char *path, const struct d0_params *base)
 			csvin_fail(in, col, reason);
 			errx(1, "%s", csvin_error(in));
 		}
-		write_row(out, &p);
+		if (write_row(out, &p) != 0) {
+			csvin_fail(in, -1, "the result overflows (parameters too large)");
+			errx(1, "%s", csvin_error(in));
+		}
 		rows++;
 	}
 	if (r < 0)
@@ -232,8 +245,8 @@ main(int argc, char *argv[])
 	write_or_die(&out, csvout_header(&out, names, D0_NPARAMS + NRESULTS));
 	if (argc == 1)
 		run_file(&out, argv[0], &p);
-	else
-		write_row(&out, &p);
+	else if (write_row(&out, &p) != 0)
+		bad_option("the result overflows: parameters too large");
 	write_or_die(&out, csvout_flush(&out));
 	return 0;
 }

@@ -371,7 +371,7 @@ mk() { printf "$2" >"$T/$1"; }
 	run -2 "$BIN/metrics" --label 9a=x
 	assert_line --index 0 "metrics: --label: key must start with a letter: '9a=x'"
 	run -2 "$BIN/metrics" --label a-b=x
-	assert_line --index 0 "metrics: --label: key may hold only letters, digits and '_': 'a-b=x'"
+	assert_line --index 0 "metrics: --label: key may hold only letters, digits, '_' and '.': 'a-b=x'"
 	run -2 "$BIN/metrics" --label a=1 --label a=2
 	assert_line --index 0 "metrics: --label: duplicate key: 'a=2'"
 	run -2 "$BIN/metrics" --label max_gap_rate_mps=1
@@ -494,7 +494,15 @@ mk() { printf "$2" >"$T/$1"; }
 	run ! "$BIN/gapref" --shape tanh --process couple --hr 1e308
 	refute_output --regexp '(^|,)-?(nan|inf)(,|$)'
 	(( status < 128 ))
-	run ! "$BIN/d0calc" --ws 1e308
-	refute_output --regexp '(^|,)-?(nan|inf)(,|$)'
-	(( status < 128 ))
+}
+
+@test "bad number: parameters so large that d0 overflows name the row or the options" {
+	# Found by fuzz/d0calc_fuzz.c: the message was only "refusing to write
+	# a non-finite value (inf) in field 14".
+	run -2 "$BIN/d0calc" --ws 1e308
+	assert_line --index 0 'd0calc: the result overflows: parameters too large'
+	mk a.csv 'ws\n1.3\n1e308\n'
+	run -1 "$BIN/d0calc" "$T/a.csv"
+	assert_line 'd0calc: '"$T"'/a.csv:3: the result overflows (parameters too large)'
+	refute_output --regexp '(nan|inf)'
 }
