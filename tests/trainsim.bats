@@ -1,0 +1,196 @@
+#!/usr/bin/env bats
+# trainsim, issue 3: the 2D multibody and lumped train models, the leader's
+# ATO, the track (MODEL.md sections 4-6).  The physics checks live in
+# tests/c/trainsim_*.c (they need the library's internals); this file runs
+# them and checks the command's behaviour.  Issue 4's --train dynamic is
+# tested elsewhere; every run here names --train single or coupled.
+bats_require_minimum_version 1.5.0
+
+setup() {
+	load helper
+	T="$BATS_TEST_TMPDIR"
+	TS="$BIN/trainsim"
+}
+
+synopsis_of_help() { "$TS" --help | sed 's/^usage: //' | tr -s ' \t\n' '   ' | sed 's/^ //; s/ $//'; }
+synopsis_of_man() {
+	mandoc -Tascii "$TOP/man/trainsim.1" | command col -b |
+		sed -n '/^SYNOPSIS/,/^DESCRIPTION/p' | sed '1d;$d' |
+		tr -s ' \t\n' '   ' | sed 's/^ //; s/ $//'
+}
+
+@test "trainsim: --help is the man page's SYNOPSIS; --version" {
+	run -0 synopsis_of_help
+	help="$output"
+	run -0 synopsis_of_man
+	[ "$output" = "$help" ]
+	run -0 "$TS" --version
+	[[ "$output" == "trainsim "* ]]
+}
+
+@test "trainsim: --print-params is data/vehicle-emu.csv; the data files are the defaults" {
+	run -0 "$TS" --print-params
+	[ "$output" = "$(cat "$TOP/data/vehicle-emu.csv")" ]
+	# Reading the shipped files changes nothing (same bytes as the built-in defaults).
+	"$TS" --train coupled --duration 1 --rate 10 >"$T/def.csv"
+	"$TS" --train coupled --duration 1 --rate 10 --vehicle "$TOP/data/vehicle-emu.csv" \
+		--consist "$TOP/data/consist-6car.csv" >"$T/files.csv"
+	cmp "$T/def.csv" "$T/files.csv"
+	# An override is taken: a heavier car body decelerates a coasting train less.
+	printf 'parameter,value\nmotor.body_mass_kg,40000\n' >"$T/heavy.csv"
+	run -0 "$TS" --vehicle "$T/heavy.csv" --print-params
+	assert_line "motor.body_mass_kg,40000,kg,assumed (MODEL.md)"
+}
+
+@test "trainsim: static equilibrium: normal forces = weight (0.1 %), closed-form deflections, at rest" {
+	run -0 "$TBIN/trainsim_statics"
+	echo "$output"
+	assert_line --partial "0 failure(s)"
+}
+
+@test "trainsim: free vertical vibration = independent GSL eigenproblem (2 %)" {
+	run -0 "$TBIN/trainsim_modes"
+	echo "$output"
+	assert_line --partial "3 symmetric modes checked, 0 failure(s)"
+}
+
+# Coasting closed form (MODEL.md s.4 values): M = 2*44400 + 4*48000 kg;
+# the spin inertia adds 4*J/r^2 per car (110 and 200 kg m^2, r = 0.43 m);
+# a = -(M*(0.0059 + 1.18e-4*v) + 6*v^2 + M*g*sin(atan(grade/1000)))/M_eff.
+coast_check() {	# model grade_permille
+	local track=()
+	if [ "$2" != 0 ]; then
+		printf 'x_m,grade_permille,radius_m\n0,%s,0\n20000,%s,0\n' "$2" "$2" >"$T/grade.csv"
+		track=(--track "$T/grade.csv")
+	fi
+	"$TS" --train single --model "$1" --coast --no-noise --duration 4 --rate 1 "${track[@]}" >"$T/coast.csv"
+	awk -F, -v grade="$2" 'NR == 3 { v1 = $7 } NR == 5 { v3 = $7 } END {
+		M = 2 * 44400 + 4 * 48000; Me = M + 2 * 4 * 110 / 0.43^2 + 4 * 4 * 200 / 0.43^2
+		v = (v1 + v3) / 2; th = atan2(grade / 1000, 1)
+		want = -(M * (0.0059 + 1.18e-4 * v) + 6 * v * v + M * 9.81 * sin(th)) / Me
+		got = (v3 - v1) / 2
+		printf "got %.6g want %.6g\n", got, want
+		d = got - want; if (d < 0) d = -d; if (want < 0) want = -want
+		exit !(d <= 0.01 * want) }' "$T/coast.csv"
+}
+
+@test "trainsim: coasting on level straight track: deceleration = resistance / mass (1 %), 2d and lumped" {
+	run -0 coast_check 2d 0
+	run -0 coast_check lumped 0
+}
+
+@test "trainsim: coasting on a 5 per mille climb: the gradient term as the closed form (1 %)" {
+	run -0 coast_check 2d 5
+	run -0 coast_check lumped 5
+	run -0 coast_check 2d -3
+}
+
+@test "trainsim: cruising coupler forces: the lead trailer is pushed by its resistance (closed form, 0.1 %)" {
+	run -0 "$TS" --train single --no-noise --duration 0 --full
+	# Car 1 (trailer, C share 3): coupler 1 = -(44400*(0.0059 + 1.18e-4*v) + 3*v^2),
+	# compression negative; car 6 (trailer, 0.6) is pulled: +(... + 0.6*v^2).
+	v=$(awk 'BEGIN { printf "%.17g", 80 / 3.6 }')
+	c1=$(echo "$output" | col coupler1_force_N)
+	c5=$(echo "$output" | col coupler5_force_N)
+	assert_close "$c1" "$(awk -v v="$v" 'BEGIN { printf "%.17g", -(44400 * (0.0059 + 1.18e-4 * v) + 3 * v * v) }')" 1e-3
+	assert_close "$c5" "$(awk -v v="$v" 'BEGIN { printf "%.17g", 44400 * (0.0059 + 1.18e-4 * v) + 0.6 * v * v }')" 1e-3
+}
+
+@test "trainsim: the ATO holds 80 km/h within 0.5 km/h over the example track, demand within 1.5 m/s^2, 0.9 m/s^3" {
+	run -0 "$TBIN/trainsim_ato" "$TOP/data/track-synthetic.csv" single 2d 240
+	echo "$output"
+	assert_line --partial "ato limits"
+	assert_line --regexp "^single 2d 240 s .*: ok$"
+	run -0 "$TBIN/trainsim_ato" "$TOP/data/track-synthetic.csv" coupled lumped 240
+	echo "$output"
+	assert_line --regexp "^coupled lumped 240 s .*: ok$"
+}
+
+@test "trainsim: halving dt (2e-3 -> 1e-3 s) moves max body acceleration and coupler force < 1 %, with an impact" {
+	run -0 "$TBIN/trainsim_dt" 0.002 0.001
+	echo "$output"
+	assert_line --regexp "^0.001 .* ok$"
+}
+
+@test "trainsim: same seed, same bytes; another seed, another irregularity" {
+	"$TS" --train coupled --duration 2 --seed 7 >"$T/a"
+	"$TS" --train coupled --duration 2 --seed 7 >"$T/b"
+	"$TS" --train coupled --duration 2 --seed 8 >"$T/c"
+	cmp "$T/a" "$T/b"
+	run -1 cmp -s "$T/a" "$T/c"
+	# The seed moves the follower's first-car acceleration, not only digits.
+	d=$(paste -d, <(col f1_acc_mps2 <"$T/a") <(col f1_acc_mps2 <"$T/c") |
+		awk -F, '{ d = $1 - $2; if (d < 0) d = -d; if (d > m) m = d } END { print m }')
+	awk -v d="$d" 'BEGIN { exit !(d > 1e-3) }'
+}
+
+@test "trainsim: a single train leaves the gap and follower columns empty; --full adds every car" {
+	run -0 "$TS" --train single --duration 0.02 --full
+	assert_line --index 0 --partial "t_s,gap_m,gap_ref_m,gap_meas_m,coupled,end_coupler_force_N,leader_v_mps,follower_v_mps,leader_tb_N,follower_tb_N,f1_acc_mps2"
+	assert_line --index 0 --partial "car6_acc_mps2,coupler1_force_N"
+	assert_line --index 0 --partial "coupler5_force_N,car2_tb_N,car3_tb_N,car4_tb_N,car5_tb_N"
+	[ "$(echo "$output" | col gap_m | head -n 1)" = "" ]
+	[ "$(echo "$output" | col follower_v_mps | head -n 1)" = "" ]
+	run -0 "$TS" --train coupled --model lumped --duration 0.02 --full
+	assert_line --index 0 --partial "car12_x_m,car12_v_mps,car12_acc_mps2,coupler1_force_N"
+	assert_line --index 0 --partial "coupler11_force_N"
+	[ "$(echo "$output" | col coupled | head -n 1)" = 1 ]
+}
+
+@test "trainsim: bad vehicle files: missing column, empty field, negative mass, unknown key (file:line, exit 1)" {
+	printf 'parameter\nmotor.body_mass_kg\n' >"$T/v1.csv"
+	run -1 "$TS" --train single --vehicle "$T/v1.csv"
+	assert_output --partial "v1.csv:1: value: missing column"
+	printf 'parameter,value\nmotor.body_mass_kg,\n' >"$T/v2.csv"
+	run -1 "$TS" --train single --vehicle "$T/v2.csv"
+	assert_output --partial "v2.csv:2: value"
+	printf 'parameter,value\ntrailer.wheel_radius_m,0.43\nmotor.body_mass_kg,-32000\n' >"$T/v3.csv"
+	run -1 "$TS" --train single --vehicle "$T/v3.csv"
+	assert_output --partial "v3.csv:3: value: must be > 0"
+	printf 'parameter,value\nmotor.body_mas_kg,32000\n' >"$T/v4.csv"
+	run -1 "$TS" --train single --vehicle "$T/v4.csv"
+	assert_output --partial "v4.csv:2: parameter: unknown parameter"
+	run -2 "$TS" --train single --set motor.body_mass_kg=-1
+	assert_output --partial "must be > 0"
+}
+
+@test "trainsim: bad consist files: unknown type, numbering, no motor car (exit 1)" {
+	printf 'car,type,aero_Ns2pm2\n1,trailer,3\n2,engine,0.6\n' >"$T/c1.csv"
+	run -1 "$TS" --train single --consist "$T/c1.csv"
+	assert_output --partial "c1.csv:3: type: must be trailer or motor"
+	printf 'car,type,aero_Ns2pm2\n1,motor,3\n3,motor,0.6\n' >"$T/c2.csv"
+	run -1 "$TS" --train single --consist "$T/c2.csv"
+	assert_output --partial "c2.csv:3: car: cars must be numbered"
+	printf 'car,type,aero_Ns2pm2\n1,trailer,3\n2,trailer,-1\n' >"$T/c3.csv"
+	run -1 "$TS" --train single --consist "$T/c3.csv"
+	assert_output --partial "c3.csv:3: aero_Ns2pm2: must be >= 0"
+	printf 'car,type,aero_Ns2pm2\n1,trailer,3\n' >"$T/c4.csv"
+	run -1 "$TS" --train single --consist "$T/c4.csv"
+	assert_output --partial "at least one motor car"
+}
+
+@test "trainsim: bad track files: unsorted, radius 0 < R < 100 m or negative, missing column, too short (exit 1)" {
+	printf 'x_m,grade_permille,radius_m\n0,0,0\n3000,1,0\n2000,0,0\n20000,0,0\n' >"$T/t1.csv"
+	run -1 "$TS" --train single --track "$T/t1.csv"
+	assert_output --partial "t1.csv:4: x_m: positions must increase"
+	printf 'x_m,grade_permille,radius_m\n0,0,0\n3000,1,50\n20000,0,0\n' >"$T/t2.csv"
+	run -1 "$TS" --train single --track "$T/t2.csv"
+	assert_output --partial "t2.csv:3: radius_m: radius below 100 m"
+	printf 'x_m,grade_permille,radius_m\n0,0,-1200\n20000,0,0\n' >"$T/t3.csv"
+	run -1 "$TS" --train single --track "$T/t3.csv"
+	assert_output --partial "t3.csv:2: radius_m: radius must be 0 (straight) or positive"
+	printf 'x_m,grade_permille\n0,0\n20000,0\n' >"$T/t4.csv"
+	run -1 "$TS" --train single --track "$T/t4.csv"
+	assert_output --partial "t4.csv:1: radius_m: missing column"
+	printf 'x_m,grade_permille,radius_m\n0,0,0\n8000,0,0\n' >"$T/t5.csv"
+	run -1 "$TS" --train single --track "$T/t5.csv" --duration 180
+	assert_output --partial "track shorter than the run"
+}
+
+@test "trainsim: an unstable step is caught: time, car and quantity named, exit 1, no NaN written" {
+	run -1 --separate-stderr "$TS" --train coupled --duration 1 --dt 0.005
+	[[ "$stderr" =~ "t = "[0-9.]+" s: car "[0-9]+": ".*"(diverged)" ]]
+	! echo "$output" | grep -qi nan
+	run -1 "$TS" --train single --duration 1 --dt 0.003
+	assert_output --partial "not a whole multiple of the time step"
+}
