@@ -288,22 +288,29 @@ main(int argc, char *argv[])
 		/* Two of (d0, amax, tm) fix the third: fill tm, then amax. */
 		if (tm_arg == NULL && (d0_arg == NULL || amax_arg == NULL))
 			tm = GAPREF_EXP_TM;
-		if (d0_arg == NULL) {
+		if (d0_arg == NULL)
 			d0 = gapref_exp_d0(amax, tm);
-			warnx("exp: implied d0 %.6g m", d0);
-		} else if (amax_arg == NULL) {
+		else if (amax_arg == NULL)
 			amax = gapref_exp_amax(d0, tm);
-			warnx("exp: implied amax %.6g m/s^2", amax);
-		} else {
-			if (gapref_exp_tm(d0, amax, &tm) != GAPREF_OK) {
-				snprintf(msg, sizeof(msg), "--tm: no tm closes "
-				    "d0 %g m with amax %g m/s^2", d0, amax);
-				bad_option(msg);
-			}
-			warnx("exp: implied tm %.6g s", tm);
+		else if (gapref_exp_tm(d0, amax, &tm) != GAPREF_OK) {
+			snprintf(msg, sizeof(msg), "--tm: no tm closes d0 %g m "
+			    "with amax %g m/s^2", d0, amax);
+			bad_option(msg);
 		}
+		if (!isfinite(d0) || !isfinite(amax) || !(d0 > 0.0) ||
+		    !(amax > 0.0))
+			bad_option("exp: the derived value is out of range: "
+			    "parameters too large or too small");
+		if (d0_arg == NULL)
+			warnx("exp: implied d0 %.6g m", d0);
+		else if (amax_arg == NULL)
+			warnx("exp: implied amax %.6g m/s^2", amax);
+		else
+			warnx("exp: implied tm %.6g s", tm);
 		st = gapref_init_exp(&g, process, d0, amax, tm, pre, post);
 	}
+	if (st == GAPREF_OVERFLOW)
+		bad_option(gapref_strerror(st));
 	if (st != GAPREF_OK)
 		errx(1, "cannot set up the reference: %s", gapref_strerror(st));
 	check_limits(&g);

@@ -11,6 +11,8 @@
 #define M_PI 3.14159265358979323846
 #endif
 
+#define GAPREF_HUGE 1e300       /* bound on every intermediate product */
+
 const char *
 gapref_strerror(enum gapref_status st)
 {
@@ -29,6 +31,8 @@ gapref_strerror(enum gapref_status st)
 		return "no tm closes this d0 with this amax";
 	case GAPREF_NOT_CLOSED:
 		return "d0 is not the closure of amax and tm";
+	case GAPREF_OVERFLOW:
+		return "the reference overflows: parameters too large";
 	}
 	return "unknown error";
 }
@@ -84,6 +88,8 @@ gapref_exp_tm(double d0_m, double amax_mps2, double *tm_s)
 		else
 			hi = mid;
 	}
+	if (!(fabs(gapref_exp_d0(amax_mps2, hi) - d0_m) <= 1e-9 * d0_m))
+		return GAPREF_NO_TM;
 	*tm_s = hi;
 	return GAPREF_OK;
 }
@@ -111,6 +117,10 @@ gapref_init_tanh(struct gapref *g, enum gapref_process process, double d0_m,
 		return GAPREF_BAD_HR;
 	if (!(tm_s > 0.0) || !isfinite(tm_s))
 		return GAPREF_BAD_TM;
+	/* Every product formed in eval_tanh stays finite. */
+	if (d0_m * hr > GAPREF_HUGE || d0_m * hr * hr > GAPREF_HUGE ||
+	    d0_m * hr * hr * hr > GAPREF_HUGE)
+		return GAPREF_OVERFLOW;
 	*g = (struct gapref){ .shape = GAPREF_TANH, .process = process,
 	    .d0_m = d0_m, .hr = hr, .tm_s = tm_s, .pre_s = pre_s,
 	    .post_s = post_s };
@@ -130,9 +140,13 @@ gapref_init_exp(struct gapref *g, enum gapref_process process, double d0_m,
 		return GAPREF_BAD_AMAX;
 	if (!(tm_s > 10.0) || !isfinite(tm_s))
 		return GAPREF_BAD_TM;
-	if (fabs(gapref_exp_d0(amax_mps2, tm_s) - d0_m) > 1e-9 * d0_m)
-		return GAPREF_NOT_CLOSED;
 	sigma = gapref_exp_sigma(tm_s);
+	/* Every product formed in eval_exp stays finite. */
+	if (sigma * sigma > GAPREF_HUGE || amax_mps2 * tm_s > GAPREF_HUGE ||
+	    amax_mps2 / (sigma * sigma) * tm_s > GAPREF_HUGE)
+		return GAPREF_OVERFLOW;
+	if (!(fabs(gapref_exp_d0(amax_mps2, tm_s) - d0_m) <= 1e-9 * d0_m))
+		return GAPREF_NOT_CLOSED;
 	*g = (struct gapref){ .shape = GAPREF_EXP, .process = process,
 	    .d0_m = d0_m, .tm_s = tm_s, .amax_mps2 = amax_mps2,
 	    .sigma_s = sigma, .pre_s = pre_s, .post_s = post_s };

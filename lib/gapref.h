@@ -87,7 +87,8 @@ enum gapref_status {
 	GAPREF_BAD_AMAX,    /* amax must be > 0 */
 	GAPREF_BAD_HOLD,    /* pre and post must be >= 0 */
 	GAPREF_NO_TM,       /* exp: no tm closes d0 with amax (solver failed) */
-	GAPREF_NOT_CLOSED   /* exp: d0 is not the closure of amax and tm */
+	GAPREF_NOT_CLOSED,  /* exp: d0 is not the closure of amax and tm */
+	GAPREF_OVERFLOW     /* the reference or a derivative exceeds 1e300 */
 };
 
 /* Reason text for a status ("must be greater than 0"). */
@@ -104,7 +105,8 @@ double gapref_exp_amax(double d0_m, double tm_s);
 
 /*
  * tm (> 10 s) that closes d0 with amax, by bisection on the increasing
- * closure.  Returns GAPREF_OK or GAPREF_NO_TM.
+ * closure.  Returns GAPREF_OK, or GAPREF_NO_TM when none closes it to
+ * 1e-9 relative (d0 tiny against amax puts tm within rounding of 10 s).
  */
 enum gapref_status gapref_exp_tm(double d0_m, double amax_mps2, double *tm_s);
 

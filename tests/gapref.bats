@@ -333,6 +333,12 @@ PY
 	assert_output --partial "gapref: extra: extra operand"
 	run -2 "$BIN/gapref" --shape tanh --process couple --precision 18
 	assert_output --partial "gapref: --precision: must be in [1, 17]: '18'"
+	run -2 "$BIN/gapref" --shape tanh --process couple --d0 1e308 --hr 10
+	assert_output --partial "gapref: the reference overflows: parameters too large"
+	run -2 "$BIN/gapref" --shape exp --process couple --amax 1e308
+	assert_output --partial "gapref: exp: the derived value is out of range"
+	run -2 "$BIN/gapref" --shape exp --process couple --d0 1e-300 --amax 1e300
+	assert_output --partial "gapref: --tm: no tm closes d0 1e-300 m with amax 1e+300 m/s^2"
 	run -2 "$BIN/gapref" --shape tanh --process couple --speed 3
 	assert_output --partial "gapref: --speed: unknown option"
 	assert_output --partial "usage: gapref"
