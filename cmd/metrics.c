@@ -238,6 +238,9 @@ run_trainsim(struct csvin *in, struct csvout *out, const struct labels *lb,
 		die_in(in);
 	if (m.rows == 0)
 		no_rows(in);
+	if (!isfinite(m.max_jerk_mps3))
+		errx(1, "%s: the jerk overflows (accelerations too large for "
+		    "their time steps)", csvin_name(in));
 	write_header(out, lb, trainsim_columns, NTRAINSIM);
 	num_or_blank(out, m.has_coupling, m.coupling_time_s);
 	num_or_blank(out, m.has_decoupling, m.decoupling_time_s);

@@ -205,6 +205,9 @@ sine_stream() {
 	printf 't_s,gap_rate_mps,gap_acc_mps2,gap_jerk_mps3\n0,1,0\n' >"$f"
 	run -1 "$BIN/metrics" "$f"
 	assert_output --partial "metrics: $f:2: expected 4 fields, found 3"
+	printf 't_s,gap_m,coupled,end_coupler_force_N,f1_acc_mps2\n0,1,0,0,-1e308\n1e-300,1,0,0,1e308\n' >"$f"
+	run -1 "$BIN/metrics" "$f"
+	assert_output "metrics: $f: the jerk overflows (accelerations too large for their time steps)"
 	run -1 "$BIN/metrics" "$BATS_TEST_TMPDIR/none.csv"
 	assert_output --partial "none.csv: No such file or directory"
 }
