@@ -58,6 +58,8 @@ irregularity_build(struct irregularity *irr, const struct irregularity_params *p
 		snprintf(err, errlen, "irregularity: stretch too long (%.0f m)", span);
 		return -1;
 	}
+	if (!enabled)
+		n = 2;      /* a perfect rail: a table of zeros */
 	if ((irr->eta_m = calloc(n + 1, sizeof *irr->eta_m)) == NULL) {
 		snprintf(err, errlen, "irregularity: out of memory");
 		return -1;

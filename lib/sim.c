@@ -84,8 +84,9 @@ sim_init(struct sim *s, const struct model_params *p, const struct consist *cons
 		    track_end_m(track), x_hi);
 		goto fail;
 	}
+	/* The lumped model has no wheelsets: no irregularity table to build. */
 	if (irregularity_build(&s->irr, &p->irr, x_lo, x_hi, cfg->irregularity_seed,
-	    cfg->irregularity, err, errlen) < 0)
+	    cfg->irregularity && cfg->model == TRAIN_MODEL_2D, err, errlen) < 0)
 		goto fail;
 	if (train_init(&s->train, cfg->model, p, &s->consist, split, track, &s->irr,
 	    err, errlen) < 0)
