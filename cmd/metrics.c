@@ -238,7 +238,7 @@ run_trainsim(struct csvin *in, struct csvout *out, const struct labels *lb,
 		die_in(in);
 	if (m.rows == 0)
 		no_rows(in);
-	if (!isfinite(m.max_jerk_mps3))
+	if (m.jerk_nonfinite)
 		errx(1, "%s: the jerk overflows (accelerations too large for "
 		    "their time steps)", csvin_name(in));
 	write_header(out, lb, trainsim_columns, NTRAINSIM);

@@ -66,6 +66,8 @@ metrics_trainsim_add(struct metrics_trainsim *m, double t_s, double gap_m,
 		m->decoupling_time_s = t_s;
 		open_window(m, t_s);
 	}
+	if (!isfinite(jerk))
+		m->jerk_nonfinite = 1;
 	m->max_force_N = fmax(m->max_force_N, force);
 	m->max_acc_mps2 = fmax(m->max_acc_mps2, acc);
 	m->max_jerk_mps3 = fmax(m->max_jerk_mps3, fabs(jerk));

@@ -45,6 +45,7 @@ struct metrics_trainsim {
 	double max_acc_mps2, max_jerk_mps3;
 	double max_acc_10s_mps2, max_jerk_10s_mps3;
 	int in_contact;
+	int jerk_nonfinite;      /* the filter overflowed (huge a, tiny dt) */
 	long impacts;
 	double max_impact_force_N;
 };
