@@ -77,6 +77,7 @@ for t in $targets; do
 			continue
 		fi
 		$CLANG $CFLAGS_F -fsanitize=fuzzer-no-link -Dmain="${tool}_main" \
+		    -include fuzz/tool_shim.h \
 		    -c -o "$OUT/cmd_$tool.o" "cmd/$tool.c"
 		extra="$OUT/cmd_$tool.o"
 	fi
@@ -86,7 +87,10 @@ for t in $targets; do
 	dict=""
 	[ -f "fuzz/$t.dict" ] && dict="-dict=fuzz/$t.dict"
 	[ -z "$dict" ] && [ -f fuzz/csv.dict ] && dict="-dict=fuzz/csv.dict"
-	opts="-max_len=${FUZZ_MAX_LEN:-16384} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=$OUT/artifacts/$t-"
+	leaks=""
+	# A command exits without freeing (errx): no per-input leak check.
+	[ -n "$extra" ] && leaks="-detect_leaks=0"
+	opts="$leaks -max_len=${FUZZ_MAX_LEN:-16384} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=$OUT/artifacts/$t-"
 	if [ "$smoke" = 1 ] && [ -d "fuzz/corpus/$t" ]; then
 		echo "fuzz/run.sh: $t: replaying the seeds" >&2
 		# shellcheck disable=SC2086
