@@ -13,6 +13,7 @@
 #include "coupling.h"
 #include "csvio.h"
 #include "dcsim.h"
+#include "jerk.h"
 #include "opt.h"
 #include "params.h"
 #include "rngstream.h"
@@ -85,6 +86,7 @@ struct out_ctx {
 	struct csvout out;
 	int full;
 	struct dcsim *dc;       /* the dynamic-coupling scenario, or NULL */
+	struct jerk_filter jerk;        /* f1's jerk, as metrics computes it */
 };
 
 static int
@@ -92,7 +94,7 @@ write_header(struct csvout *out, const struct train *tr, int full)
 {
 	static const char *const base[] = { "t_s", "gap_m", "gap_ref_m", "gap_meas_m",
 	    "coupled", "end_coupler_force_N", "leader_v_mps", "follower_v_mps",
-	    "leader_tb_N", "follower_tb_N", "f1_acc_mps2", "gap_target_m" };
+	    "leader_tb_N", "follower_tb_N", "f1_acc_mps2", "gap_target_m", "gap_rate_mps", "f1_jerk_mps3" };
 	const int nbase = (int)(sizeof base / sizeof base[0]);
 	int n = tr->n, i, k = 0, nmot = 0, ncols, rc;
 	char **names, *store;
@@ -176,6 +178,20 @@ sample(void *ctx, struct sim *s)
 	}
 	if (o->dc != NULL && dcref_eval(o->dc->ref, s->t_s, ref) == 0)
 		rc |= csvout_num(out, ref[0] + o->dc->p.rg_m);
+	else
+		rc |= csvout_blank(out);
+	/* The relative speed at the joint: the leader's last car minus the
+	 * follower's first (positive opening). */
+	if (two)
+		rc |= csvout_num(out, train_car_v(tr, s->y, tr->split - 1) -
+		    train_car_v(tr, s->y, tr->split));
+	else
+		rc |= csvout_blank(out);
+	/* Jerk of the output samples through lib/jerk.c, the filter metrics
+	 * uses, so that the column and metrics' maxima agree. */
+	if (two)
+		rc |= csvout_num(out, jerk_step(&o->jerk, s->t_s,
+		    train_car_acc(tr, s->dydt, tr->split)));
 	else
 		rc |= csvout_blank(out);
 	if (o->full) {
@@ -545,6 +561,7 @@ main(int argc, char *argv[])
 	if (sim_init(&s, &p, &base, &track, &cfg, msg, sizeof msg) < 0)
 		errx(1, "%s", msg);
 	o->full = full;
+	jerk_init(&o->jerk, JERK_CUTOFF_HZ);
 	if (two == 2) {
 		dp.seed = seed;
 		dp.ctl.tau_s = p.tb_lag_tau_s;

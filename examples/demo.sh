@@ -1,0 +1,24 @@
+#!/bin/sh
+# The article's main case end to end (Wu et al. 2023, Section 5.2): two
+# 6-car EMUs at 80 km/h couple following the hyperbolic tangent reference
+# (d0 from the safe-braking model, hr 0.082 1/s, tm 60 s, 30 s holds) with
+# RG@CI = -5 mm, on the synthetic track section, with the default
+# disturbances (seed 1).  Prints the metrics row; with gnuplot also draws
+# the six panels of Figure 9 to demo-coupling.png.
+# Usage: sh examples/demo.sh [OUT.png]
+set -eu
+top=$(cd "$(dirname "$0")/.." && pwd)
+PATH="${DYNCOUPLE_BIN:-$top/bin}:$PATH"
+png=${1:-demo-coupling.png}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+d0calc |
+	gapref --shape tanh --process couple --d0 - --hr 0.082 --tm 60 2>/dev/null |
+	trainsim --track "$top/data/track-synthetic.csv" --rg -0.005 >"$tmp/run.csv"
+metrics --label case=tanh_coupling --label rg_mm=-5 "$tmp/run.csv"
+if command -v "${GNUPLOT:-gnuplot}" >/dev/null 2>&1; then
+	sh "$top/examples/plot-run.sh" "$png" \
+	    "tanh coupling, RG@CI = -5 mm (dyncouple, assumed parameters)" \
+	    "$tmp/run.csv" "coupling"
+fi
