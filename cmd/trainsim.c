@@ -334,7 +334,7 @@ main(int argc, char *argv[])
 	static const char *const trains[] = { "single", "coupled", "dynamic", NULL };
 	static const char *const processes[] = { "couple", "decouple", NULL };
 	int model = TRAIN_MODEL_2D, two = 2, process = -1, rg_given = 0;
-	int duration_given = 0, gap_given = 0;
+	int duration_given = 0, gap_given = 0, dt_given = 0;
 	struct dcsim_params dp;
 	struct dcsim dc;
 	struct dcref ref;
@@ -402,6 +402,7 @@ main(int argc, char *argv[])
 		case O_DT:
 			OPTFAIL(opt_double_gt("--dt", optarg, 0.0, 0.1, &cfg.dt_s, msg,
 			    sizeof msg));
+			dt_given = 1;
 			break;
 		case O_RATE:
 			OPTFAIL(opt_double_gt("--rate", optarg, 0.0, 1e6, &cfg.rate_hz, msg,
@@ -508,6 +509,8 @@ main(int argc, char *argv[])
 		return 2;
 	}
 	cfg.model = model;
+	if (!dt_given && model == TRAIN_MODEL_LUMPED)
+		cfg.dt_s = 1e-2;    /* no wheelsets: the draft gears bound the step */
 	cfg.two_trains = two != 0;
 	cfg.speed_mps = speed_kmh / 3.6;
 

@@ -9,8 +9,9 @@
  * the end couplers hit (draft gears in compression) and the trains part
  * again; every coupler force and car-body acceleration is sampled at
  * 100 Hz (the same instants for every step).  Optional arguments: the
- * steps to compare (default 0.002 0.001) and "--noise" for the FRA class 6
- * irregularity.  Prints the maxima and the relative differences; exit 0
+ * steps to compare (default 0.002 0.001), "--noise" for the FRA class 6
+ * irregularity, "--lumped" for the lumped model, "--dv-kmh=V" for another
+ * closing speed (default 1).  Prints the maxima and the relative differences; exit 0
  * when every difference to the next halved step is below 1 %.
  */
 #include <math.h>
@@ -46,7 +47,7 @@ sample(void *ctx, struct sim *s)
 }
 
 static int
-run(double dt, int noise, double dv_kmh, struct maxima *m)
+run(double dt, int noise, int lumped, double dv_kmh, struct maxima *m)
 {
 	struct model_params p;
 	struct consist c;
@@ -65,12 +66,15 @@ run(double dt, int noise, double dv_kmh, struct maxima *m)
 	cfg.dt_s = dt;
 	cfg.duration_s = 12.0;
 	cfg.irregularity = noise;
+	cfg.model = lumped ? TRAIN_MODEL_LUMPED : TRAIN_MODEL_2D;
 	if (sim_init(&s, &p, &c, &t, &cfg, err, sizeof err) < 0) {
 		fprintf(stderr, "sim_init: %s\n", err);
 		return -1;
 	}
 	/* The follower DV faster: every surge velocity and spin of cars 7-12. */
-	for (i = (size_t)s.train.split; i < (size_t)s.train.n; i++) {
+	for (i = (size_t)s.train.split; lumped && i < (size_t)s.train.n; i++)
+		s.y[s.train.o_v + i] += dv_kmh / 3.6;
+	for (i = (size_t)s.train.split; !lumped && i < (size_t)s.train.n; i++) {
 		double dv = dv_kmh / 3.6;
 		size_t k;
 
@@ -97,12 +101,17 @@ int
 main(int argc, char *argv[])
 {
 	double dts[8] = { 0.002, 0.001 };
-	int n = 0, i, noise = 0, failures = 0;
+	int n = 0, i, noise = 0, lumped = 0, failures = 0;
+	double dv = 1.0;
 	struct maxima m[8];
 
 	for (i = 1; i < argc && n < 8; i++) {
 		if (strcmp(argv[i], "--noise") == 0)
 			noise = 1;
+		else if (strcmp(argv[i], "--lumped") == 0)
+			lumped = 1;
+		else if (strncmp(argv[i], "--dv-kmh=", 9) == 0)
+			dv = strtod(argv[i] + 9, NULL);
 		else
 			dts[n++] = strtod(argv[i], NULL);
 	}
@@ -111,7 +120,7 @@ main(int argc, char *argv[])
 	printf("%-10s %-22s %-22s %-22s %-12s %-12s\n", "dt_s", "max_body_acc_mps2",
 	    "max_coupler_force_N", "max_end_coupler_N", "d_acc", "d_force");
 	for (i = 0; i < n; i++) {
-		if (run(dts[i], noise, 1.0, &m[i]) < 0)
+		if (run(dts[i], noise, lumped, dv, &m[i]) < 0)
 			return 1;
 		if (i == 0)
 			printf("%-10g %-22.12g %-22.12g %-22.12g\n", dts[i], m[i].acc, m[i].force,
