@@ -290,6 +290,9 @@ rhs_2d(const struct train *tr, const double *y, double *dydt)
 		    resistance_running_N(&tr->res, tr->m_car[i], tr->aero[i], vxb) -
 		    tr->m_car[i] * g * trk->curve_per_weight[rb];
 		fbz = -wb * trk->cos_slope[rb];
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC unroll 2
+#endif
 		for (j = 0; j < 2; j++) {
 			size_t f = 2 * i + (size_t)j;
 			size_t rf = track_row(trk, fx[f]);
@@ -313,6 +316,9 @@ rhs_2d(const struct train *tr, const double *y, double *dydt)
 			ffx = -fsx - wf * trk->sin_slope[rf];
 			ffz = -fsz - wf * trk->cos_slope[rf];
 			mf = hs_f * fsx;
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC unroll 2
+#endif
 			for (l = 0; l < 2; l++) {
 				size_t w = 2 * f + (size_t)l;
 				double sl = l == 0 ? 1.0 : -1.0;
