@@ -241,7 +241,7 @@ dcsim_follower_command(void *ctx, const struct sim_observation *o)
 
 	memset(&in, 0, sizeof(in));
 	in.t_s = o->t_s;
-	in.dt_s = d->ctl_started ? o->t_s - d->prev_t_s : 0.0;
+	in.dt_s = d->have_prev ? o->t_s - d->prev_t_s : 0.0;
 	in.gap_meas_m = d->gap_meas_m;
 	in.leader_v_mps = vl;
 	in.leader_a_mps2 = al;
@@ -262,13 +262,16 @@ dcsim_follower_command(void *ctx, const struct sim_observation *o)
 	in.gap_ref_acc_mps2 = d->ref_now[2];
 	in.gap_ref_jerk_mps3 = d->ref_now[3];
 	d->prev_t_s = o->t_s;
+	d->have_prev = 1;
 
 	/* 4. Who commands the follower. */
 	if (coupling_commander(&d->cpl) == COUPLING_CMD_LEADER) {
 		/* Latched: the leader's command over the train line. */
 		applied = o->leader_command_N;
-		if (d->ctl_started)
-			dcctl_track(&d->ctl, &in, o->follower_applied_N);
+		/* Keep the gap filter and the lag model warm, so the take-over
+		 * at the release starts from a filtered gap, not one noisy
+		 * sample. */
+		dcctl_track(&d->ctl, &in, o->follower_applied_N);
 		return applied;
 	}
 	if (d->restart_ctl || !d->ctl_started) {

@@ -86,7 +86,8 @@ struct dcsim {
 	double gap_target_m;            /* reference + rg */
 	double ref_now[4];
 	double last_ctl_t_s;
-	double prev_t_s;                /* the controller's last step */
+	double prev_t_s;                /* the last control call */
+	int have_prev;
 	const struct track *track;      /* for the grade (may be NULL) */
 	double follower_half_length_m;  /* front face to the train's middle */
 	int failed;                     /* the reference ran out */
