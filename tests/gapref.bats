@@ -213,6 +213,8 @@ PY
 
 @test "gapref: every sample equals an independent closed-form evaluation to 1e-9" {
 	# Random parameter sets, not only the article's; see check_closed_form.
+	python3 -c 'import mpmath' || {
+		echo "python3 has no mpmath: apt-get install python3-mpmath"; return 1; }
 	# Steps chosen so that samples fall on odd times.
 	g() { "$BIN/gapref" "$@" 2>/dev/null >"$BATS_TEST_TMPDIR/g.csv"; }
 	g --shape tanh --process couple --d0 34 --hr 0.082 --tm 60 --dt 0.61

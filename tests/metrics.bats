@@ -158,6 +158,7 @@ sine_stream() {
 }
 
 @test "metrics: constant memory: a 100 times longer stream needs no more memory" {
+	[ -x /usr/bin/time ] || { echo "/usr/bin/time is missing: apt-get install time"; return 1; }
 	small=$( { /usr/bin/time -f '%M' sh -c "'$BIN/gapref' --shape exp --process couple --dt 0.01 2>/dev/null | '$BIN/metrics' >/dev/null"; } 2>&1 | tail -n 1)
 	big=$( { /usr/bin/time -f '%M' sh -c "'$BIN/gapref' --shape exp --process couple --dt 0.0001 2>/dev/null | '$BIN/metrics' >/dev/null"; } 2>&1 | tail -n 1)
 	# Peak resident set (kB) of the last process, metrics; within 512 kB.
