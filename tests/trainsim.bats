@@ -194,3 +194,21 @@ coast_check() {	# model grade_permille
 	run -1 "$TS" --train single --duration 1 --dt 0.003
 	assert_output --partial "not a whole multiple of the time step"
 }
+
+@test "trainsim: the examples run (examples/trainsim-*.sh)" {
+	run -0 sh "$TOP/examples/trainsim-cruise.sh" 20
+	assert_line --index 0 "t_s,speed_kmh,tb_kN"
+	assert_line --partial "speed band: "
+	run -0 sh "$TOP/examples/trainsim-params.sh"
+	assert_line --partial "lumped soft"
+}
+
+@test "trainsim: the man page's examples run" {
+	cd "$TOP"
+	PATH="$BIN:$PATH"
+	run -0 trainsim --print-params
+	run -0 trainsim --train single --track data/track-synthetic.csv --duration 60 --rate 1
+	[ "$(echo "$output" | wc -l)" -eq 62 ]
+	run -0 trainsim --train coupled --model lumped --duration 30 --full
+	run -0 sh -c 'd0calc | gapref --d0 - --shape tanh --process couple | trainsim --duration 40 --model lumped >/dev/null'
+}
