@@ -196,9 +196,9 @@ coast_check() {	# model grade_permille
 }
 
 @test "trainsim: the examples run (examples/trainsim-*.sh)" {
-	run -0 sh "$TOP/examples/trainsim-cruise.sh" 20
+	run -0 --separate-stderr sh "$TOP/examples/trainsim-cruise.sh" 20
 	assert_line --index 0 "t_s,speed_kmh,tb_kN"
-	assert_line --partial "speed band: "
+	[[ "$stderr" == "speed band: "* ]]
 	run -0 sh "$TOP/examples/trainsim-params.sh"
 	assert_line --partial "lumped soft"
 }
