@@ -76,6 +76,7 @@ dcctl_params_default(struct dcctl_params *p)
 	p->filter_switch_gap_m = 1.0;
 	p->meas_std_far_m = 0.05 * sqrt(2.0);
 	p->meas_std_near_m = 0.025;
+	p->leader_filter_radps = 0.5;
 	p->use_grade = 1;
 	p->use_measured_acc = 0;
 	dcctl_envelope_default(&p->env);
@@ -113,6 +114,8 @@ dcctl_params_check(const struct dcctl_params *p)
 		return "filter crossovers must be >= 0";
 	if (out(p->meas_std_far_m, 0, 1e3) || out(p->meas_std_near_m, 0, 1e3))
 		return "measurement standard deviations must be >= 0";
+	if (out(p->leader_filter_radps, 0, 1e4))
+		return "leader filter must be >= 0";
 	if (out(p->filter_switch_gap_m, -1e3, 1e3))
 		return "filter switch gap must be in [-1000, 1000] m";
 	if (out(p->env.traction_force_max_N, 0, 1e9) ||
@@ -169,6 +172,7 @@ dcctl_init(struct dcctl *c, const struct dcctl_params *p)
 	c->u_N = c->u_raw_N = 0;
 	c->started = c->fresh = c->tracking = 0;
 	c->v_prev_mps = c->rel_v_prev_mps = 0;
+	c->ref_jerk_prev_mps3 = c->leader_acc_f_mps2 = c->leader_jerk_f_mps3 = 0;
 	c->e_m = c->e_rate_mps = c->e_acc_mps2 = c->s_mps2 = 0;
 	c->fr_hat_N = 0;
 	c->saturated = 0;
@@ -210,6 +214,9 @@ dcctl_start(struct dcctl *c, const struct dcctl_input *in, double fa_now_N)
 	for (i = 0; i < 3; i++)
 		c->theta_rate_N_per_s[i] = 0;
 	c->ref_jerk_prev_mps3 = in->gap_ref_jerk_mps3;
+	c->leader_acc_f_mps2 = in->leader_a_mps2;
+	c->leader_jerk_f_mps3 = isfinite(in->leader_jerk_mps3) ?
+	    in->leader_jerk_mps3 : 0;
 	c->started = 1;
 	c->fresh = 1;
 }
@@ -287,6 +294,39 @@ adapt(struct dcctl *c, const struct dcctl_input *in, double fa_mean_N)
 	}
 }
 
+/*
+ * Step 3b: the leader's acceleration filter (see the header), in
+ * predict-correct form: predict with the jerk, then correct with the new
+ * sample (correcting the old estimate instead would leave a lag of one
+ * step).
+ */
+static void
+leader_filter(struct dcctl *c, const struct dcctl_input *in)
+{
+	double w = c->p.leader_filter_radps, dt = in->dt_s, r;
+
+	if (w == 0) {
+		c->leader_acc_f_mps2 = in->leader_a_mps2;
+		c->leader_jerk_f_mps3 = isfinite(in->leader_jerk_mps3) ?
+		    in->leader_jerk_mps3 : 0;
+		return;
+	}
+	if (isfinite(in->leader_jerk_mps3)) {
+		/* Complementary: the transmitted jerk integrated (trapezoid). */
+		c->leader_acc_f_mps2 += dt * 0.5 * (c->leader_jerk_f_mps3 +
+		    in->leader_jerk_mps3);
+		c->leader_jerk_f_mps3 = in->leader_jerk_mps3;
+		c->leader_acc_f_mps2 += -expm1(-w * dt) *
+		    (in->leader_a_mps2 - c->leader_acc_f_mps2);
+		return;
+	}
+	/* Type 2 (alpha-beta form): alpha = sqrt(2)*w*dt, beta = (w*dt)^2. */
+	c->leader_acc_f_mps2 += dt * c->leader_jerk_f_mps3;
+	r = in->leader_a_mps2 - c->leader_acc_f_mps2;
+	c->leader_acc_f_mps2 += M_SQRT2 * w * dt * r;
+	c->leader_jerk_f_mps3 += w * w * dt * r;
+}
+
 void
 dcctl_track(struct dcctl *c, const struct dcctl_input *in, double applied_N)
 {
@@ -302,6 +342,7 @@ dcctl_track(struct dcctl *c, const struct dcctl_input *in, double applied_N)
 			(void)lag_advance(&c->fa_hat_N, c->u_N, c->p.tau_s,
 			    in->dt_s);
 		gap_filter(c, in);
+		leader_filter(c, in);
 	}
 	c->tracking = 1;
 	c->v_hat_mps = in->v_mps;
@@ -315,7 +356,7 @@ dcctl_step(struct dcctl *c, const struct dcctl_input *in)
 {
 	const struct dcctl_params *p = &c->p;
 	double phi[3], dphi[3], aF, fr_dot, e, ed, edd, s, u, umin, umax;
-	double m = p->mass_kg, snap;
+	double m = p->mass_kg, snap, jL;
 
 	if (!c->started)
 		dcctl_start(c, in, isfinite(in->tb_force_N) ? in->tb_force_N : 0);
@@ -332,6 +373,7 @@ dcctl_step(struct dcctl *c, const struct dcctl_input *in)
 		}
 		adapt(c, in, fa_mean);
 		gap_filter(c, in);
+		leader_filter(c, in);
 	}
 	c->v_prev_mps = in->v_mps;
 
@@ -340,8 +382,12 @@ dcctl_step(struct dcctl *c, const struct dcctl_input *in)
 	aF = p->use_measured_acc ? in->a_mps2 : (c->fa_hat_N - c->fr_hat_N) / m;
 	e = c->gap_hat_m - in->gap_ref_m;
 	ed = in->leader_v_mps - in->v_mps - in->gap_ref_rate_mps;
-	edd = in->leader_a_mps2 - aF - in->gap_ref_acc_mps2;
+	edd = c->leader_acc_f_mps2 - aF - in->gap_ref_acc_mps2;
 	s = edd + p->c1_per_s * ed + p->c0_per_s2 * e;
+
+	/* The leader's jerk: transmitted, else the filter's estimate. */
+	jL = isfinite(in->leader_jerk_mps3) ? in->leader_jerk_mps3 :
+	    c->leader_jerk_f_mps3;
 
 	/* Step 5: fr_hat' = (dphi/dv . theta)*aF + phi . theta' (grade held). */
 	regressor(p, in->v_mps, phi, dphi);
@@ -349,14 +395,14 @@ dcctl_step(struct dcctl *c, const struct dcctl_input *in)
 	    phi[0] * c->theta_rate_N_per_s[0] +
 	    phi[1] * c->theta_rate_N_per_s[1] +
 	    phi[2] * c->theta_rate_N_per_s[2];
-	u = c->fa_hat_N + p->tau_s * (m * (in->leader_jerk_mps3 -
+	u = c->fa_hat_N + p->tau_s * (m * (jL -
 	    in->gap_ref_jerk_mps3 + p->c1_per_s * edd + p->c0_per_s2 * ed +
 	    p->k_per_s * s) + fr_dot);
 	/* ZOH: advance the feedforward by dt/2 (see the header). */
 	snap = in->dt_s > 0 ?
 	    (in->gap_ref_jerk_mps3 - c->ref_jerk_prev_mps3) / in->dt_s : 0;
 	c->ref_jerk_prev_mps3 = in->gap_ref_jerk_mps3;
-	u += 0.5 * in->dt_s * (m * (in->leader_jerk_mps3 -
+	u += 0.5 * in->dt_s * (m * (jL -
 	    in->gap_ref_jerk_mps3 - p->tau_s * snap) + fr_dot);
 
 	/* Step 6: the envelope; report, never hide, the clipping. */

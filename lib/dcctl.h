@@ -28,6 +28,19 @@
  *     error is not white, so the filter's own P underrates it), so the
  *     accurate sensor takes over within a few samples, not 1/w_near;
  *     the other way round P is kept (the accurate estimate carries on);
+ *  3b. leader filter: the received leader acceleration aL (in a
+ *     multibody model a car body's, with vibrations) is filtered, w =
+ *     leader_filter_radps (0: raw aL).  With the leader's jerk jL
+ *     transmitted, a complementary filter aLf' = jL + w*(aL - aLf): no lag
+ *     at all.  Without it (leader_jerk_mps3 NAN), a type-2 tracking filter
+ *     aLf' = jLf + sqrt(2)*w*(aL - aLf), jLf' = w^2*(aL - aLf), which
+ *     follows a ramp in aL without lag and whose jLf (lagging about
+ *     sqrt(2)/w) stands for jL.  Both roll off at first order above w
+ *     (0.5 rad/s: a 1 Hz car-body vibration cut 12 times, 5-10 Hz
+ *     60-120 times; in the 12-car 2D model the leader's first-car
+ *     acceleration varies by 0.06 m/s^2 std, which unfiltered makes
+ *     +-10 kN of follower T/B).  aLf
+ *     stands for aL below;
  *  4. errors e = ghat - gr, e' = vL - vF - gr', e'' = aL - aF_hat - gr''
  *     with aF_hat = (fa_hat - fr_hat)/m (or the measured acceleration when
  *     use_measured_acc), sliding variable s = e'' + c1*e' + c0*e;
@@ -84,6 +97,7 @@ struct dcctl_params {
 	double filter_far_radps;        /* gap filter crossover, GNSS sensor */
 	double filter_near_radps;       /* gap filter crossover, inter-train */
 	double filter_switch_gap_m;     /* 1 m, as the sensors */
+	double leader_filter_radps;     /* aL tracking filter; 0: off */
 	double meas_std_far_m;          /* GNSS gap error, sqrt(2)*0.05 m */
 	double meas_std_near_m;         /* inter-train sensor, 0.025 m */
 	int use_grade;                  /* 1: the grade input is known */
@@ -110,7 +124,7 @@ struct dcctl_input {
 	int gap_sensor;                 /* enum dcctl_gap_sensor; 0: auto */
 	double leader_v_mps;            /* as received, brought to now */
 	double leader_a_mps2;
-	double leader_jerk_mps3;        /* 0 when not transmitted */
+	double leader_jerk_mps3;        /* NAN: not transmitted (filter's) */
 	double v_mps;                   /* own speed (accurate) */
 	double a_mps2;                  /* own acceleration (use_measured_acc) */
 	double tb_force_N;              /* applied T/B force; NAN: use the lag model */
@@ -138,6 +152,8 @@ struct dcctl {
 	double rel_v_prev_mps;          /* vL - vF at the last call */
 	double theta_rate_N_per_s[3];   /* last adaptation rate */
 	double ref_jerk_prev_mps3;      /* for the reference snap (ZOH) */
+	double leader_acc_f_mps2;       /* leader filter state */
+	double leader_jerk_f_mps3;
 	/* diagnostics of the last step */
 	double e_m, e_rate_mps, e_acc_mps2, s_mps2;
 	double fr_hat_N;
@@ -161,7 +177,8 @@ void dcctl_envelope_limits(const struct dcctl_envelope *env, double v_mps,
  * prior of MODEL.md section 4 at vn = 80 km/h; estimator poles at -0.5 1/s
  * (adapt_gain 0.25/3 each, l 1.0), leakage 2e-4 1/s; gap filter
  * crossovers 0.02 rad/s (GNSS) and 0.2 rad/s (inter-train), switch at
- * 1 m, sensor stds sqrt(2)*0.05 m and 0.025 m; the envelope of 4 motor
+ * 1 m, sensor stds sqrt(2)*0.05 m and 0.025 m; leader filter 0.5 rad/s;
+ * the envelope of 4 motor
  * cars (88 kN, 920 kW; brake 96 kN, 1100 kW, fade below 8 km/h).
  */
 void dcctl_params_default(struct dcctl_params *p);

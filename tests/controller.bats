@@ -118,6 +118,27 @@ below() {
 	below "$(v max_after_settle_m)" 1e-3
 }
 
+@test "dcctl: the leader filter: lag-free with the jerk transmitted, a bounded lag without it" {
+	# Leader speed wave +-0.5 m/s, period 60 s (aL up to 0.052 m/s^2).
+	# Jerk transmitted: the complementary filter has no lag (5.5 um measured).
+	pm --shape tanh --leader wave --settle 30
+	below "$(v max_after_settle_m)" 1e-3
+	# Jerk not transmitted: the type-2 filter's jerk lags by about
+	# sqrt(2)/w = 2.8 s; measured 13.6 mm, bound 20 mm.
+	pm --shape tanh --leader wave --settle 30 --no-leader-jerk
+	below "$(v max_after_settle_m)" 0.02
+}
+
+@test "dcctl: a vibrating leader acceleration (white, 0.06 m/s^2 std) is kept out of the command" {
+	# 0.06 m/s^2: the std of the leader's first-car acceleration in the
+	# 12-car 2D model at 80 km/h.  Unfiltered, the command jumps by 18 kN
+	# RMS from step to step; the default 0.5 rad/s filter: 67 N measured.
+	pm --shape tanh --leader-acc-noise 0.06 --leader-filter 0
+	below 10000 "$(v du_rms_N)"
+	pm --shape tanh --leader-acc-noise 0.06
+	below "$(v du_rms_N)" 200
+}
+
 @test "dcctl: with a known grade of 10 per mille the error stays below 1 mm" {
 	pm --shape tanh --grade 10
 	below "$(v max_after_settle_m)" 1e-3

@@ -19,7 +19,10 @@
  * resistance estimate's error and the time after which it stays within
  * 1 %, the saturation report, and the error and the relative speed
  * error while the reference is within 5 cm of contact (contact), and the
- * first command minus the applied force (the bump at the handover).  --trace prints the time series instead.
+ * first command minus the applied force (the bump at the handover), and
+ * the RMS step-to-step change of the command (du_rms_N).
+ * --leader-acc-noise adds white noise to the transmitted leader
+ * acceleration, standing in for a car body's vibration.  --trace prints the time series instead.
  * Exit 0 when the run completes (the checks are the bats file's), 1 on bad
  * data, 2 on bad usage.
  */
@@ -28,6 +31,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
 
 #include "comms.h"
 #include "csvio.h"
@@ -247,7 +253,10 @@ usage(void)
 	    "    [--d0 M] [--hr 1/S] [--tm S] [--amax M/S2] [--pre S] [--post S]\n"
 	    "    [--rg M] [--res-error FRAC] [--gap-offset M] [--speed-offset MPS]\n"
 	    "    [--leader cruise|wave] [--grade PERMILLE] [--noise] [--seed N]\n"
-	    "    [--dt-ctl S] [--settle S] [--measured-acc] [--trace]\n");
+	    "    [--dt-ctl S] [--settle S] [--measured-acc] [--trace]\n"
+	    "    [--filter-far W] [--filter-near W] [--pole W] [--adapt-rate W]\n"
+	    "    [--leader-filter W] [--no-leader-jerk] [--sensor-unknown]\n"
+	    "    [--latched-until S] [--leader-acc-noise STD]\n");
 	exit(2);
 }
 
@@ -294,6 +303,9 @@ main(int argc, char **argv)
 		{ "trace", no_argument, NULL, 'x' },
 		{ "sensor-unknown", no_argument, NULL, 'U' },
 		{ "latched-until", required_argument, NULL, 'L' },
+		{ "leader-filter", required_argument, NULL, 'W' },
+		{ "no-leader-jerk", no_argument, NULL, 'J' },
+		{ "leader-acc-noise", required_argument, NULL, 'V' },
 		{ "filter-far", required_argument, NULL, 'F' },
 		{ "filter-near", required_argument, NULL, 'N' },
 		{ "pole", required_argument, NULL, 'K' },
@@ -320,8 +332,10 @@ main(int argc, char **argv)
 	double v0 = 80.0 / 3.6, duration, t, u, last_big = 0, last_fr_big = 0;
 	double wave_amp = 0.5, wave_w = 2 * M_PI / 60, umax = -HUGE_VAL;
 	double umin = HUGE_VAL, fr_err = 0, wa, rel_err, first_jump = 0;
-	double latched_until = 0;
-	int sensor_known = 1, o, idx, leader = 0, noise = 0, trace = 0, nsub = 5, i;
+	double latched_until = 0, acc_noise = 0, u_prev = NAN, du2 = 0;
+	long ndu = 0;
+	gsl_rng *vib;
+	int send_jerk = 1, sensor_known = 1, o, idx, leader = 0, noise = 0, trace = 0, nsub = 5, i;
 	long step;
 
 	memset(&r, 0, sizeof r);
@@ -376,6 +390,11 @@ main(int argc, char **argv)
 		case 'A': cp.use_measured_acc = 1; break;
 		case 'x': trace = 1; break;
 		case 'U': sensor_known = 0; break;
+		case 'W':
+			cp.leader_filter_radps = optd("--leader-filter", 0, 1e3);
+			break;
+		case 'J': send_jerk = 0; break;
+		case 'V': acc_noise = optd("--leader-acc-noise", 0, 10); break;
 		case 'L': latched_until = optd("--latched-until", 0, 1e4); break;
 		case 'F': cp.filter_far_radps = optd("--filter-far", 0, 100); break;
 		case 'N': cp.filter_near_radps = optd("--filter-near", 0, 100); break;
@@ -445,6 +464,11 @@ main(int argc, char **argv)
 		return 1;
 	}
 
+	/* A car body's vibration on the transmitted leader acceleration. */
+	if ((vib = gsl_rng_alloc(gsl_rng_mt19937)) == NULL)
+		return 1;
+	gsl_rng_set(vib, (unsigned long)seed + 1000);
+
 	/* Initial state: on the reference plus the offsets, forces balanced. */
 	reference(&r, 0, &rs);
 	fol.x_m = -(rs.g + rg + gap_off);       /* leader's rear at 0 at t = 0 */
@@ -509,8 +533,10 @@ main(int argc, char **argv)
 		in.gap_sensor = !sensor_known ? DCCTL_SENSOR_AUTO :
 		    sn.regime ? DCCTL_SENSOR_GNSS : DCCTL_SENSOR_INTERTRAIN;
 		in.leader_v_mps = vr;
-		in.leader_a_mps2 = ar;
-		in.leader_jerk_mps3 = cm.have_latest ? cm.latest.jerk_mps3 : jl;
+		in.leader_a_mps2 = ar + (acc_noise > 0 ?
+		    gsl_ran_gaussian(vib, acc_noise) : 0);
+		in.leader_jerk_mps3 = !send_jerk ? NAN : cm.have_latest ?
+		    cm.latest.jerk_mps3 : jl;
 		in.v_mps = fol.v_mps;
 		in.a_mps2 = plant1d_acc(&pp, &fol);
 		in.tb_force_N = NAN;
@@ -554,6 +580,11 @@ main(int argc, char **argv)
 			stat_add(&near, e);
 			stat_add(&near_rate, rel_err);
 		}
+		if (isfinite(u_prev)) {
+			du2 += (u - u_prev) * (u - u_prev);
+			ndu++;
+		}
+		u_prev = u;
 		if (u > umax)
 			umax = u;
 		if (u < umin)
@@ -574,19 +605,21 @@ main(int argc, char **argv)
 		    "max_after_settle_m,settle_1mm_s,fr_err_final_N,"
 		    "adapt_1pct_s,sat_steps,sat_time_s,max_excess_N,u_max_N,"
 		    "u_min_N,msgs_dropped,d0_m,rms_contact_m,max_contact_m,"
-		    "max_contact_rate_err_mps,first_jump_N\n");
+		    "max_contact_rate_err_mps,first_jump_N,du_rms_N\n");
 		printf("%s,%s,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
-		    "%.6g,%.6g,%ld,%.6g,%.6g,%.6g,%.6g,%ld,%.9g,%.6g,%.6g,%.6g,%.6g\n",
+		    "%.6g,%.6g,%ld,%.6g,%.6g,%.6g,%.6g,%ld,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
 		    gapref ? "file" : r.shape == SHAPE_EXP ? "exp" : "tanh",
 		    r.couple ? "couple" : "decouple", noise, res_error,
 		    stat_rms(&st[0]), st[0].max, stat_rms(&st[1]), st[1].max,
 		    stat_rms(&st[2]), st[2].max, after.max, last_big, fr_err,
 		    last_fr_big, ctl.n_saturated, ctl.t_saturated_s,
 		    ctl.max_excess_N, umax, umin, cm.n_dropped, r.d0_m,
-		    stat_rms(&near), near.max, near_rate.max, first_jump);
+		    stat_rms(&near), near.max, near_rate.max, first_jump,
+		    ndu ? sqrt(du2 / ndu) : 0.0);
 	}
 	comms_free(&cm);
 	sensors_free(&sn);
+	gsl_rng_free(vib);
 	if (gapref != NULL) {
 		free(r.t);
 		free(r.g);
