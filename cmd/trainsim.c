@@ -592,6 +592,8 @@ main(int argc, char *argv[])
 		errx(1, "stdout: %s", o->out.err[0] ? o->out.err : "write failed");
 	if (rc != 0) {
 		(void)csvout_flush(&o->out);
+		if (two == 2)
+			dynamic_report(&dc);
 		errx(1, "%s", msg);
 	}
 	if (csvout_flush(&o->out) < 0)

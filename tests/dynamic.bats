@@ -1,0 +1,152 @@
+#!/usr/bin/env bats
+# The dynamic coupling scenario end to end (issue 4): d0calc | gapref |
+# trainsim --train dynamic | metrics on the 2D model.  Each test names its
+# tolerance and the source of its expected value.
+
+setup_file() {
+	export LC_ALL=C
+	local top bin d
+	top="$(cd "$BATS_TEST_DIRNAME/.." && pwd)"
+	bin="${DYNCOUPLE_BIN:-$top/bin}"
+	d="$BATS_FILE_TMPDIR"
+	"$bin/gapref" --shape tanh --process couple --d0 34 --hr 0.082 --tm 60 >"$d/tanh-c.csv" 2>/dev/null
+	"$bin/gapref" --shape exp --process couple --amax 0.2175 --tm 25 >"$d/exp-c.csv" 2>/dev/null
+	"$bin/gapref" --shape exp --process decouple --d0 34 --tm 25 >"$d/exp-d.csv" 2>/dev/null
+	"$bin/trainsim" --rg -0.005 "$d/tanh-c.csv" >"$d/run-tanh-c.csv"
+	"$bin/trainsim" --rg -0.005 "$d/exp-c.csv" >"$d/run-exp-c.csv"
+	"$bin/trainsim" --no-noise --rg -0.005 "$d/tanh-c.csv" >"$d/nom-tanh-c.csv"
+}
+
+setup() {
+	load helper
+	D="$BATS_FILE_TMPDIR"
+}
+
+# The row where `coupled` first becomes 1: "t_s gap_rate_mps".
+contact_row() {
+	awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+		$c["coupled"] == 1 { print $c["t_s"], $c["gap_rate_mps"]; exit }' "$1"
+}
+
+@test "dynamic: nominal tanh coupling latches when reference + RG@CI reaches 0" {
+	# Closed form (MODEL.md s.3): 17*(1 - tanh(0.082*(t - 90))) = 0.005
+	# gives t = 143.81 s; tolerance 1 s for the controller's tracking lag.
+	run -0 contact_row "$D/nom-tanh-c.csv"
+	expected=$(awk 'BEGIN { x = 1 - 0.005 / 17; print 90 + 0.5 * log((1 + x) / (1 - x)) / 0.082 }')
+	assert_close "${output% *}" "$expected" 0 1.0
+}
+
+@test "dynamic: nominal run tracks the target within 25 mm and stays within the references' maxima" {
+	# Ours: the follower's point-mass controller on the 2D train; the
+	# tracking error while the transition runs is bounded by the model
+	# mismatch (measured 19.7 mm); tolerance 25 mm.  Acceleration: the
+	# reference's 0.088 m/s^2 (closed form) plus 10 %.
+	run -0 awk -F, 'NR > 1 && $1 >= 10 && $5 == 0 { e = $2 - $12; if (e < 0) e = -e; if (e > m) m = e }
+		END { print m }' "$D/nom-tanh-c.csv"
+	assert_close "$output" 0 0 0.025
+	run -0 "$BIN/metrics" "$D/nom-tanh-c.csv"
+	acc=$(echo "$output" | col max_acc_mps2)
+	assert_close "$acc" 0.088 0.10
+}
+
+@test "dynamic: with the default disturbances both shapes couple at RG@CI = -5 mm, gently" {
+	# Article s.5.2: end coupler force below 10 kN; issue 4: relative speed
+	# at contact below 0.1 km/h.
+	for s in tanh exp; do
+		run -0 "$BIN/metrics" "$D/run-$s-c.csv"
+		f=$(echo "$output" | col max_end_coupler_force_N)
+		t=$(echo "$output" | col coupling_time_s)
+		[ -n "$t" ]
+		assert_close "$f" 0 0 10000
+		run -0 contact_row "$D/run-$s-c.csv"
+		v=$(awk -v r="${output#* }" 'BEGIN { print r * 3.6 }')
+		assert_close "$v" 0 0 0.1
+	done
+}
+
+@test "dynamic: the exponential reference couples sooner than the tanh reference" {
+	# Article Table 3: exp 76-98 s against tanh 144-158 s.
+	te=$("$BIN/metrics" "$D/run-exp-c.csv" | col coupling_time_s)
+	tt=$("$BIN/metrics" "$D/run-tanh-c.csv" | col coupling_time_s)
+	run -0 awk -v e="$te" -v t="$tt" 'BEGIN { exit !(e + 30 < t) }'
+}
+
+@test "dynamic: at RG@DI = 0 the trains touch again after the release" {
+	# Article Table 4: RG@DI = 0 gives a decoupling impact (both shapes).
+	run -0 sh -c '"$1" --rg 0 "$2" | "$3"' _ "$BIN/trainsim" "$D/exp-d.csv" "$BIN/metrics"
+	n=$(echo "$output" | col impacts)
+	assert_close "$n" 0 0 1e9
+	[ "$n" -gt 0 ]
+}
+
+@test "dynamic: without irregularity RG@DI = 4 mm pulls clear with no impact" {
+	# Article Table 4: impacts are avoided once RG@DI is large enough.
+	# With our assumed parameters the track irregularity's car-body surge
+	# (about +-2 mm at the joint) needs more than 4 mm: see doc/validation.md.
+	run -0 sh -c '"$1" --no-irregularity --rg 0.004 "$2" | "$3"' _ "$BIN/trainsim" "$D/exp-d.csv" "$BIN/metrics"
+	assert_equal "$(echo "$output" | col impacts)" 0
+	[ -n "$(echo "$output" | col decoupling_time_s)" ]
+}
+
+@test "dynamic: a reference without the needed columns is refused, naming the column" {
+	printf 't_s,gap_m\n0,34\n1,34\n' >"$D/bad.csv"
+	run -1 "$BIN/trainsim" "$D/bad.csv"
+	assert_output --partial "gap_rate_mps: missing column"
+}
+
+@test "dynamic: time that does not increase is refused with file:line: column" {
+	printf 't_s,gap_m,gap_rate_mps,gap_acc_mps2,gap_jerk_mps3\n0,34,0,0,0\n1,34,0,0,0\n1,33,0,0,0\n' >"$D/bad.csv"
+	run -1 "$BIN/trainsim" "$D/bad.csv"
+	assert_output "trainsim: $D/bad.csv:4: t_s: time does not increase: '1'"
+}
+
+@test "dynamic: a reference shorter than the run is refused" {
+	run -1 "$BIN/trainsim" --duration 500 "$D/exp-c.csv"
+	assert_output --partial "the reference ends at t = 110 s, before the run's end"
+}
+
+@test "dynamic: an empty or header-only reference is refused" {
+	run -1 "$BIN/trainsim" /dev/null
+	assert_output --partial "empty input"
+	printf 't_s,gap_m,gap_rate_mps,gap_acc_mps2,gap_jerk_mps3\n' >"$D/h.csv"
+	run -1 "$BIN/trainsim" "$D/h.csv"
+	assert_output --partial "at least two rows"
+}
+
+@test "dynamic: an absurd RG is a usage error; a large one a warning" {
+	run -2 "$BIN/trainsim" --rg 0.5 "$D/exp-c.csv"
+	assert_output --partial "--rg: must be in [-0.10000000000000001, 0.10000000000000001]"
+	run -0 sh -c '"$1" --model lumped --rg -0.05 "$2" 2>&1 >/dev/null' _ "$BIN/trainsim" "$D/exp-c.csv"
+	assert_output --partial "warning: --rg -0.05 m is large"
+}
+
+@test "dynamic: a reference beyond the trains' envelope is reported as saturation" {
+	# 4 x 88 kN on 280.8 t gives at most 1.25 m/s^2; asking 3 m/s^2 of
+	# relative acceleration must saturate, and say so.
+	"$BIN/gapref" --shape exp --process couple --amax 3 --tm 25 >"$D/hard.csv" 2>/dev/null
+	# The follower cannot brake in time and runs into the leader at speed:
+	# the run stops at the blow-up (exit 1) and the saturation is reported.
+	run -1 sh -c '"$1" --model lumped --rg -0.005 "$2" 2>&1 >/dev/null' _ "$BIN/trainsim" "$D/hard.csv"
+	assert_output --partial "saturated by the T/B envelope"
+	assert_output --partial "coupler 6: deflection_m"
+}
+
+@test "dynamic: a decoupling reference that starts apart is refused" {
+	printf 't_s,gap_m,gap_rate_mps,gap_acc_mps2,gap_jerk_mps3\n0,5,0,0,0\n100,34,0,0,0\n' >"$D/open.csv"
+	run -1 "$BIN/trainsim" --process decouple "$D/open.csv"
+	assert_output --partial "a decoupling reference must start coupled"
+}
+
+@test "dynamic: same seed, same bytes; another seed, another run" {
+	a=$("$BIN/trainsim" --model lumped --seed 3 "$D/exp-c.csv" | md5sum)
+	b=$("$BIN/trainsim" --model lumped --seed 3 "$D/exp-c.csv" | md5sum)
+	c=$("$BIN/trainsim" --model lumped --seed 4 "$D/exp-c.csv" | md5sum)
+	assert_equal "$a" "$b"
+	[ "$a" != "$c" ]
+}
+
+@test "dynamic: --no-noise is deterministic across seeds" {
+	a=$("$BIN/trainsim" --model lumped --no-noise --seed 3 "$D/exp-c.csv" | md5sum)
+	b=$("$BIN/trainsim" --model lumped --no-noise --seed 9 "$D/exp-c.csv" | md5sum)
+	assert_equal "$a" "$b"
+}
