@@ -170,74 +170,76 @@ check_limits(const struct gapref *g)
 		    "0.9 m/s^3 design limit", jerk);
 }
 
-int
-main(int argc, char *argv[])
-{
-	const char *shape_arg = NULL, *process_arg = NULL, *d0_arg = NULL;
-	const char *hr_arg = NULL, *tm_arg = NULL, *amax_arg = NULL;
-	char msg[CSVIO_ERRLEN];
-	int shape = -1, process = -1, ch;
-	double d0 = GAPREF_D0, hr = GAPREF_TANH_HR, tm = 0, amax = GAPREF_EXP_AMAX;
-	double pre = GAPREF_HOLD, post = GAPREF_HOLD, dt = DEFAULT_DT;
-	double total, steps, t;
-	long precision = 17, i, n;
-	struct gapref g;
-	struct gapref_sample s;
-	enum gapref_status st;
-	struct csvout out;
+/* The command line: each value, and the text it was given as (NULL: not given). */
+struct args {
+	const char *shape_arg, *process_arg, *d0_arg, *hr_arg, *tm_arg,
+	    *amax_arg;
+	int shape, process;
+	double d0, hr, tm, amax, pre, post, dt;
+	long precision;
+};
 
+static void
+parse_args(int argc, char *argv[], struct args *a)
+{
+	char msg[CSVIO_ERRLEN];
+	int ch;
+
+	*a = (struct args){ .shape = -1, .process = -1, .d0 = GAPREF_D0,
+	    .hr = GAPREF_TANH_HR, .amax = GAPREF_EXP_AMAX, .pre = GAPREF_HOLD,
+	    .post = GAPREF_HOLD, .dt = DEFAULT_DT, .precision = 17 };
 	opterr = 0;
 	while ((ch = getopt_long(argc, argv, ":", longopts, NULL)) != -1) {
 		switch (ch) {
 		case OPT_SHAPE:
-			if (opt_choice("--shape", optarg, shapes, &shape, msg,
+			if (opt_choice("--shape", optarg, shapes, &a->shape, msg,
 			    sizeof(msg)) != 0)
 				bad_option(msg);
-			shape_arg = optarg;
+			a->shape_arg = optarg;
 			break;
 		case OPT_PROCESS:
-			if (opt_choice("--process", optarg, processes, &process,
-			    msg, sizeof(msg)) != 0)
+			if (opt_choice("--process", optarg, processes,
+			    &a->process, msg, sizeof(msg)) != 0)
 				bad_option(msg);
-			process_arg = optarg;
+			a->process_arg = optarg;
 			break;
 		case OPT_D0:
 			if (strcmp(optarg, "-") != 0)
-				parse_double("--d0", optarg, 0.0, 1, &d0);
-			d0_arg = optarg;
+				parse_double("--d0", optarg, 0.0, 1, &a->d0);
+			a->d0_arg = optarg;
 			break;
 		case OPT_HR:
-			parse_double("--hr", optarg, 0.0, 1, &hr);
-			hr_arg = optarg;
+			parse_double("--hr", optarg, 0.0, 1, &a->hr);
+			a->hr_arg = optarg;
 			break;
 		case OPT_TM:
-			parse_double("--tm", optarg, 0.0, 1, &tm);
-			tm_arg = optarg;
+			parse_double("--tm", optarg, 0.0, 1, &a->tm);
+			a->tm_arg = optarg;
 			break;
 		case OPT_AMAX:
-			parse_double("--amax", optarg, 0.0, 1, &amax);
-			amax_arg = optarg;
+			parse_double("--amax", optarg, 0.0, 1, &a->amax);
+			a->amax_arg = optarg;
 			break;
 		case OPT_PRE:
-			parse_double("--pre", optarg, 0.0, 0, &pre);
+			parse_double("--pre", optarg, 0.0, 0, &a->pre);
 			break;
 		case OPT_POST:
-			parse_double("--post", optarg, 0.0, 0, &post);
+			parse_double("--post", optarg, 0.0, 0, &a->post);
 			break;
 		case OPT_DT:
-			parse_double("--dt", optarg, 0.0, 1, &dt);
+			parse_double("--dt", optarg, 0.0, 1, &a->dt);
 			break;
 		case OPT_PRECISION:
-			if (opt_long("--precision", optarg, 1, 17, &precision,
+			if (opt_long("--precision", optarg, 1, 17, &a->precision,
 			    msg, sizeof(msg)) != 0)
 				bad_option(msg);
 			break;
 		case OPT_HELP:
 			fputs(USAGE, stdout);
-			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
+			exit(fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1);
 		case OPT_VERSION:
 			printf("gapref %s\n", DYNCOUPLE_VERSION);
-			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
+			exit(fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1);
 		case ':':
 			warnx("%s: missing value", argv[optind - 1]);
 			usage();
@@ -251,80 +253,101 @@ main(int argc, char *argv[])
 		warnx("%s: extra operand", argv[optind]);
 		usage();
 	}
-	if (shape_arg == NULL)
+	if (a->shape_arg == NULL)
 		bad_option("--shape: missing (one of tanh, exp)");
-	if (process_arg == NULL)
+	if (a->process_arg == NULL)
 		bad_option("--process: missing (one of couple, decouple)");
+}
 
-	if (shape == GAPREF_TANH) {
-		if (amax_arg != NULL) {
-			snprintf(msg, sizeof(msg), "--amax: only for --shape "
-			    "exp: '%s'", amax_arg);
-			bad_option(msg);
-		}
-		if (tm_arg == NULL)
-			tm = process == GAPREF_COUPLE ? GAPREF_TANH_TM_COUPLE :
-			    GAPREF_TANH_TM_DECOUPLE;
-		if (d0_arg != NULL && strcmp(d0_arg, "-") == 0)
-			d0 = read_d0();
-		st = gapref_init_tanh(&g, process, d0, hr, tm, pre, post);
-	} else {
-		if (hr_arg != NULL) {
-			snprintf(msg, sizeof(msg), "--hr: only for --shape "
-			    "tanh: '%s'", hr_arg);
-			bad_option(msg);
-		}
-		if (tm_arg != NULL && !(tm > 10.0)) {
-			snprintf(msg, sizeof(msg), "--tm: must be greater than "
-			    "10 for --shape exp (Eq 7: sigma = (0.5 tm - 5)/3 "
-			    "> 0): '%s'", tm_arg);
-			bad_option(msg);
-		}
-		if (d0_arg != NULL && amax_arg != NULL && tm_arg != NULL)
-			bad_option("--d0, --amax, --tm: give at most two with "
-			    "--shape exp (the third follows from the closure)");
-		if (d0_arg != NULL && strcmp(d0_arg, "-") == 0)
-			d0 = read_d0();
-		/* Two of (d0, amax, tm) fix the third: fill tm, then amax. */
-		if (tm_arg == NULL && (d0_arg == NULL || amax_arg == NULL))
-			tm = GAPREF_EXP_TM;
-		if (d0_arg == NULL)
-			d0 = gapref_exp_d0(amax, tm);
-		else if (amax_arg == NULL)
-			amax = gapref_exp_amax(d0, tm);
-		else if (gapref_exp_tm(d0, amax, &tm) != GAPREF_OK) {
-			snprintf(msg, sizeof(msg), "--tm: no tm closes d0 %g m "
-			    "with amax %g m/s^2", d0, amax);
-			bad_option(msg);
-		}
-		if (!isfinite(d0) || !isfinite(amax) || !(d0 > 0.0) ||
-		    !(amax > 0.0))
-			bad_option("exp: the derived value is out of range: "
-			    "parameters too large or too small");
-		if (d0_arg == NULL)
-			warnx("exp: implied d0 %.6g m", d0);
-		else if (amax_arg == NULL)
-			warnx("exp: implied amax %.6g m/s^2", amax);
-		else
-			warnx("exp: implied tm %.6g s", tm);
-		st = gapref_init_exp(&g, process, d0, amax, tm, pre, post);
+/* An option that belongs to the other shape. */
+static void
+other_shape(const char *name, const char *arg, const char *shape)
+{
+	char msg[CSVIO_ERRLEN];
+
+	snprintf(msg, sizeof(msg), "%s: only for --shape %s: '%s'", name,
+	    shape, arg);
+	bad_option(msg);
+}
+
+static enum gapref_status
+setup_tanh(struct args *a, struct gapref *g)
+{
+	if (a->amax_arg != NULL)
+		other_shape("--amax", a->amax_arg, "exp");
+	if (a->tm_arg == NULL)
+		a->tm = a->process == GAPREF_COUPLE ? GAPREF_TANH_TM_COUPLE :
+		    GAPREF_TANH_TM_DECOUPLE;
+	if (a->d0_arg != NULL && strcmp(a->d0_arg, "-") == 0)
+		a->d0 = read_d0();
+	return gapref_init_tanh(g, a->process, a->d0, a->hr, a->tm, a->pre,
+	    a->post);
+}
+
+/*
+ * Two of (d0, amax, tm) fix the third: the missing ones are filled from
+ * the article's values, tm first, then amax; the derived one is reported.
+ */
+static enum gapref_status
+setup_exp(struct args *a, struct gapref *g)
+{
+	char msg[CSVIO_ERRLEN];
+
+	if (a->hr_arg != NULL)
+		other_shape("--hr", a->hr_arg, "tanh");
+	if (a->tm_arg != NULL && !(a->tm > 10.0)) {
+		snprintf(msg, sizeof(msg), "--tm: must be greater than 10 for "
+		    "--shape exp (Eq 7: sigma = (0.5 tm - 5)/3 > 0): '%s'",
+		    a->tm_arg);
+		bad_option(msg);
 	}
-	if (st == GAPREF_OVERFLOW)
-		bad_option(gapref_strerror(st));
-	if (st != GAPREF_OK)
-		errx(1, "cannot set up the reference: %s", gapref_strerror(st));
-	check_limits(&g);
+	if (a->d0_arg != NULL && a->amax_arg != NULL && a->tm_arg != NULL)
+		bad_option("--d0, --amax, --tm: give at most two with --shape "
+		    "exp (the third follows from the closure)");
+	if (a->d0_arg != NULL && strcmp(a->d0_arg, "-") == 0)
+		a->d0 = read_d0();
+	if (a->tm_arg == NULL && (a->d0_arg == NULL || a->amax_arg == NULL))
+		a->tm = GAPREF_EXP_TM;
+	if (a->d0_arg == NULL)
+		a->d0 = gapref_exp_d0(a->amax, a->tm);
+	else if (a->amax_arg == NULL)
+		a->amax = gapref_exp_amax(a->d0, a->tm);
+	else if (gapref_exp_tm(a->d0, a->amax, &a->tm) != GAPREF_OK) {
+		snprintf(msg, sizeof(msg), "--tm: no tm closes d0 %g m with "
+		    "amax %g m/s^2", a->d0, a->amax);
+		bad_option(msg);
+	}
+	if (!isfinite(a->d0) || !isfinite(a->amax) || !(a->d0 > 0.0) ||
+	    !(a->amax > 0.0))
+		bad_option("exp: the derived value is out of range: parameters "
+		    "too large or too small");
+	if (a->d0_arg == NULL)
+		warnx("exp: implied d0 %.6g m", a->d0);
+	else if (a->amax_arg == NULL)
+		warnx("exp: implied amax %.6g m/s^2", a->amax);
+	else
+		warnx("exp: implied tm %.6g s", a->tm);
+	return gapref_init_exp(g, a->process, a->d0, a->amax, a->tm, a->pre,
+	    a->post);
+}
 
-	total = gapref_duration(&g);
-	steps = total / dt;
+/* Samples at i*dt, and the end of the last hold always included. */
+static void
+write_reference(const struct gapref *g, double dt, int precision)
+{
+	char msg[CSVIO_ERRLEN];
+	double total = gapref_duration(g), steps = total / dt, t;
+	struct gapref_sample s;
+	struct csvout out;
+	long i, n;
+
 	if (steps > MAX_ROWS) {
 		snprintf(msg, sizeof(msg), "--dt: too small for a duration of "
 		    "%g s: '%g'", total, dt);
 		bad_option(msg);
 	}
-	/* Samples at i*dt, and the end of the last hold always included. */
 	n = (long)ceil(steps - 1e-9);
-	csvout_init(&out, 1, (int)precision);
+	csvout_init(&out, 1, precision);
 	catch_stop_signals();
 	write_or_die(&out, csvout_header(&out, columns, 5));
 	for (i = 0; i <= n; i++) {
@@ -336,7 +359,7 @@ main(int argc, char *argv[])
 		t = i < n ? (double)i * dt : total;
 		if (i < n && t >= total)
 			continue;
-		gapref_eval(&g, t, &s);
+		gapref_eval(g, t, &s);
 		write_or_die(&out, csvout_num(&out, t));
 		write_or_die(&out, csvout_num(&out, s.gap_m));
 		write_or_die(&out, csvout_num(&out, s.rate_mps));
@@ -345,5 +368,25 @@ main(int argc, char *argv[])
 		write_or_die(&out, csvout_end_row(&out));
 	}
 	write_or_die(&out, csvout_flush(&out));
+}
+
+int
+main(int argc, char *argv[])
+{
+	struct args a;
+	struct gapref g;
+	enum gapref_status st;
+
+	parse_args(argc, argv, &a);
+	if (a.shape == GAPREF_TANH)
+		st = setup_tanh(&a, &g);
+	else
+		st = setup_exp(&a, &g);
+	if (st == GAPREF_OVERFLOW)
+		bad_option(gapref_strerror(st));
+	if (st != GAPREF_OK)
+		errx(1, "cannot set up the reference: %s", gapref_strerror(st));
+	check_limits(&g);
+	write_reference(&g, a.dt, (int)a.precision);
 	return 0;
 }
