@@ -88,13 +88,18 @@ for t in $targets; do
 	[ -f "fuzz/$t.dict" ] && dict="-dict=fuzz/$t.dict"
 	[ -z "$dict" ] && [ -f fuzz/csv.dict ] && dict="-dict=fuzz/csv.dict"
 	leaks=""
-	# A command exits without freeing (errx): no per-input leak check.
-	[ -n "$extra" ] && leaks="-detect_leaks=0"
+	# A command exits without freeing what its lib calls allocated
+	# (errx): no leak check, per input or at the end, for tool targets.
+	asan=${ASAN_OPTIONS:-}
+	if [ -n "$extra" ]; then
+		leaks="-detect_leaks=0"
+		asan="${asan:+$asan:}detect_leaks=0"
+	fi
 	opts="$leaks -max_len=${FUZZ_MAX_LEN:-16384} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=$OUT/artifacts/$t-"
 	if [ "$smoke" = 1 ] && [ -d "fuzz/corpus/$t" ]; then
 		echo "fuzz/run.sh: $t: replaying the seeds" >&2
 		# shellcheck disable=SC2086
-		if ! "$OUT/$t" $opts "fuzz/corpus/$t"/* >"$OUT/$t.replay.log" 2>&1; then
+		if ! ASAN_OPTIONS=$asan "$OUT/$t" $opts "fuzz/corpus/$t"/* >"$OUT/$t.replay.log" 2>&1; then
 			tail -n 40 "$OUT/$t.replay.log" >&2
 			status=1
 			continue
@@ -102,7 +107,7 @@ for t in $targets; do
 	fi
 	echo "fuzz/run.sh: $t: fuzzing for $secs s" >&2
 	# shellcheck disable=SC2086
-	if ! "$OUT/$t" $opts $dict -max_total_time="$secs" "$OUT/corpus/$t" \
+	if ! ASAN_OPTIONS=$asan "$OUT/$t" $opts $dict -max_total_time="$secs" "$OUT/corpus/$t" \
 	    >"$OUT/$t.log" 2>&1; then
 		tail -n 60 "$OUT/$t.log" >&2
 		echo "fuzz/run.sh: $t: FAILED (log: $OUT/$t.log)" >&2

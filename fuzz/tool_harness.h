@@ -129,6 +129,65 @@ fuzz_csvin_close(struct csvin *in)
 	csvin_close(in);
 }
 
+/* The command's own allocations still live. */
+#define FUZZ_MAX_ALLOC 1024
+static void *fuzz_alloc[FUZZ_MAX_ALLOC];
+
+static void *
+fuzz_track(void *p)
+{
+	int i;
+
+	for (i = 0; p != NULL && i < FUZZ_MAX_ALLOC; i++) {
+		if (fuzz_alloc[i] == NULL) {
+			fuzz_alloc[i] = p;
+			break;
+		}
+	}
+	return p;
+}
+
+static void
+fuzz_untrack(void *p)
+{
+	int i;
+
+	for (i = 0; p != NULL && i < FUZZ_MAX_ALLOC; i++)
+		if (fuzz_alloc[i] == p)
+			fuzz_alloc[i] = NULL;
+}
+
+void *
+fuzz_malloc(size_t n)
+{
+	return fuzz_track(malloc(n));
+}
+
+void *
+fuzz_calloc(size_t n, size_t size)
+{
+	return fuzz_track(calloc(n, size));
+}
+
+void *
+fuzz_realloc(void *p, size_t n)
+{
+	void *q = realloc(p, n);
+
+	if (q != NULL) {
+		fuzz_untrack(p);
+		fuzz_track(q);
+	}
+	return q;
+}
+
+void
+fuzz_free(void *p)
+{
+	fuzz_untrack(p);
+	free(p);
+}
+
 /* Puts DATA in the memfd (fuzz_path names it); AS_STDIN: also on fd 0. */
 static void
 fuzz_input(const uint8_t *data, size_t size, int as_stdin)
@@ -172,6 +231,8 @@ fuzz_run(int (*tool_main)(int, char **), char **argv)
 	fflush(stdout);
 	for (argc = 0; argc < FUZZ_MAX_OPEN; argc++)
 		fuzz_csvin_close(fuzz_open[argc]);
+	for (argc = 0; argc < FUZZ_MAX_ALLOC; argc++)
+		fuzz_free(fuzz_alloc[argc]);
 	CHECK(fuzz_status == 0 || fuzz_status == 1 || fuzz_status == 2);
 	if (fuzz_status != 0)
 		CHECK(fuzz_nmsg > 0);

@@ -3,8 +3,8 @@
  * exit, err and errx (and warnx, warn, to keep the messages) become
  * functions of the harness that record the status and the message and
  * jump back to it, so that one process can run the command's main once
- * per input; csvin_open and csvin_close are counted so that the harness
- * can close what an exit left open.  Only function-like uses are
+ * per input; csvin_open and csvin_close, malloc and free are tracked so
+ * that the harness can release what an exit left behind.  Only function-like uses are
  * renamed, so a variable named err is untouched.
  */
 #ifndef TOOL_SHIM_H
@@ -32,5 +32,15 @@ struct csvin *fuzz_csvin_open(const char *path, char *err, size_t errlen);
 void fuzz_csvin_close(struct csvin *in);
 #define csvin_open(...)  fuzz_csvin_open(__VA_ARGS__)
 #define csvin_close(...) fuzz_csvin_close(__VA_ARGS__)
+
+/* So are the command's own allocations (its lib calls allocate apart). */
+void *fuzz_malloc(size_t n);
+void *fuzz_calloc(size_t n, size_t size);
+void *fuzz_realloc(void *p, size_t n);
+void fuzz_free(void *p);
+#define malloc(...)  fuzz_malloc(__VA_ARGS__)
+#define calloc(...)  fuzz_calloc(__VA_ARGS__)
+#define realloc(...) fuzz_realloc(__VA_ARGS__)
+#define free(...)    fuzz_free(__VA_ARGS__)
 
 #endif
