@@ -39,8 +39,7 @@
  *     (0.5 rad/s: a 1 Hz car-body vibration cut 12 times, 5-10 Hz
  *     60-120 times; in the 12-car 2D model the leader's first-car
  *     acceleration varies by 0.06 m/s^2 std, which unfiltered makes
- *     +-10 kN of follower T/B).  aLf
- *     stands for aL below;
+ *     +-10 kN of follower T/B).  aLf stands for aL below;
  *  4. errors e = ghat - gr, e' = vL - vF - gr', e'' = aL - aF_hat - gr''
  *     with aF_hat = (fa_hat - fr_hat)/m (or the measured acceleration when
  *     use_measured_acc), sliding variable s = e'' + c1*e' + c0*e;
@@ -66,8 +65,9 @@
  * dcctl_start when the controller takes over (run start in virtual
  * coupling, or the decoupling release: bumpless handover); dcctl_step at
  * the control rate; while the leader commands the follower (latched),
- * either do not call dcctl_step or call dcctl_track to keep the
- * estimators warm.  Never prints, never exits, no global state.
+ * call dcctl_track instead (from the first latched tick on: it starts
+ * itself), so that the handover starts from a filtered gap estimate.
+ * Never prints, never exits, no global state.
  */
 #ifndef DCCTL_H
 #define DCCTL_H
