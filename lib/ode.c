@@ -40,6 +40,13 @@ int
 ode_rk4_step(struct ode_rk4 *s, const struct ode_system *sys, double t, double h,
     double *y)
 {
+	return ode_rk4_step_k1(s, sys, t, h, y, NULL);
+}
+
+int
+ode_rk4_step_k1(struct ode_rk4 *s, const struct ode_system *sys, double t, double h,
+    double *y, const double *k1_known)
+{
 	size_t i, n = s->dim;
 	/* restrict: the five arrays never overlap (one block, disjoint parts),
 	 * which lets the compiler vectorise the updates. */
@@ -48,7 +55,9 @@ ode_rk4_step(struct ode_rk4 *s, const struct ode_system *sys, double t, double h
 	double h2 = 0.5 * h, h6 = h / 6.0;
 	int rc;
 
-	if ((rc = sys->rhs(t, y, k1, sys->params)) != 0)
+	if (k1_known)
+		memcpy(k1, k1_known, n * sizeof *k1);
+	else if ((rc = sys->rhs(t, y, k1, sys->params)) != 0)
 		return rc;
 	for (i = 0; i < n; i++)
 		yt[i] = yy[i] + h2 * k1[i];

@@ -40,4 +40,9 @@ void ode_rk4_free(struct ode_rk4 *s);
 int ode_rk4_step(struct ode_rk4 *s, const struct ode_system *sys, double t, double h,
     double *y);
 
+/* The same with K1 = f(t, y) already known (NULL: evaluated here), which
+ * saves one evaluation when the caller needed the derivative anyway. */
+int ode_rk4_step_k1(struct ode_rk4 *s, const struct ode_system *sys, double t, double h,
+    double *y, const double *k1);
+
 #endif

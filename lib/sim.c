@@ -6,6 +6,7 @@
 
 #include "rngstream.h"
 #include "sim.h"
+#include "traction.h"
 
 /* Whole multiple K of DT in PERIOD, or 0 when PERIOD is not one. */
 static long
@@ -142,7 +143,25 @@ sim_set_hooks(struct sim *s, const struct sim_hooks *h)
 void
 sim_set_end_coupler_mode(struct sim *s, int mode)
 {
+	if (mode != s->train.end_mode)
+		s->dydt_valid = 0;
 	s->train.end_mode = mode;
+}
+
+void
+sim_state_changed(struct sim *s)
+{
+	s->dydt_valid = 0;
+}
+
+/* s->dydt = f(s->y), unless it is already. */
+static void
+sim_derivative(struct sim *s)
+{
+	if (!s->dydt_valid) {
+		train_rhs(s->t_s, s->y, s->dydt, &s->train);
+		s->dydt_valid = 1;
+	}
 }
 
 double
@@ -168,7 +187,7 @@ sim_observe(struct sim *s, struct sim_observation *o, int full)
 	int last = tr->split - 1;
 
 	if (full)
-		train_rhs(s->t_s, s->y, s->dydt, &s->train);
+		sim_derivative(s);
 	o->t_s = s->t_s;
 	o->gap_m = sim_gap(s);
 	o->end_coupler_force_N = sim_end_coupler_force(s);
@@ -216,6 +235,16 @@ sim_control(struct sim *s)
 	}
 	s->train.u_N[0] = s->leader_command_N;
 	s->train.u_N[1] = s->follower_command_N;
+	/* The commands enter the derivative only through the lag states'
+	 * rates (Eq 1): refresh those in a derivative kept for the step. */
+	if (s->dydt_valid) {
+		int k;
+
+		for (k = 0; k < 2; k++)
+			s->dydt[s->train.o_fa + (size_t)k] = k < s->train.ntrains ?
+			    traction_lag_rate(s->train.tau, s->train.u_N[k],
+			    s->y[s->train.o_fa + (size_t)k]) : 0.0;
+	}
 }
 
 int
@@ -223,7 +252,9 @@ sim_step(struct sim *s, char *err, size_t errlen)
 {
 	if (s->step > 0 && s->step % s->steps_per_control == 0)
 		sim_control(s);
-	ode_rk4_step(&s->rk, &s->sys, s->t_s, s->cfg.dt_s, s->y);
+	ode_rk4_step_k1(&s->rk, &s->sys, s->t_s, s->cfg.dt_s, s->y,
+	    s->dydt_valid ? s->dydt : NULL);
+	s->dydt_valid = 0;
 	s->step++;
 	s->t_s = s->step * s->cfg.dt_s;
 	/* Plausibility at every control instant and every output sample, so a
@@ -245,8 +276,9 @@ sim_run(struct sim *s, int (*sample)(void *ctx, struct sim *s), void *ctx,
 {
 	int rc;
 
+	s->dydt_valid = 0;      /* the caller may have edited s->y since sim_init */
 	if (sample) {
-		train_rhs(s->t_s, s->y, s->dydt, &s->train);
+		sim_derivative(s);
 		if ((rc = sample(ctx, s)) != 0)
 			return rc;
 	}
@@ -261,7 +293,7 @@ sim_run(struct sim *s, int (*sample)(void *ctx, struct sim *s), void *ctx,
 				return rc;
 		}
 		if (sample && s->step % s->steps_per_sample == 0) {
-			train_rhs(s->t_s, s->y, s->dydt, &s->train);
+			sim_derivative(s);
 			if ((rc = sample(ctx, s)) != 0)
 				return rc;
 		}

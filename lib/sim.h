@@ -83,6 +83,7 @@ struct sim {
 	struct ato ato;
 	struct sim_hooks hooks;
 	double *y, *dydt;
+	int dydt_valid;             /* dydt = f(y) now (reused as the next step's k1) */
 	long step, nsteps, steps_per_control, steps_per_sample;
 	double t_s;
 	double leader_command_N, follower_command_N;
@@ -103,6 +104,9 @@ void sim_set_hooks(struct sim *s, const struct sim_hooks *h);
 
 /* End coupler mode (enum train_coupler_mode), effective from the next step. */
 void sim_set_end_coupler_mode(struct sim *s, int mode);
+
+/* Call after changing s->y (or the train's inputs) by hand between steps. */
+void sim_state_changed(struct sim *s);
 
 /* One step (control update first when due). 0, or -1 with a message naming
  * time, car and quantity when the state is not plausible. */

@@ -8,6 +8,7 @@
 #pragma GCC optimize("vect-cost-model=cheap")
 #endif
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -49,7 +50,9 @@ train_free(struct train *tr)
 	}
 	free(tr->type);
 	free(tr->train_of);
+	free(tr->s_row);
 	tr->type = tr->train_of = NULL;
+	tr->s_row = NULL;
 }
 
 int
@@ -85,7 +88,8 @@ train_init(struct train *tr, int model, const struct model_params *p,
 
 	tr->type = calloc(nn, sizeof *tr->type);
 	tr->train_of = calloc(nn, sizeof *tr->train_of);
-	if (!tr->type || !tr->train_of)
+	tr->s_row = calloc(nn, sizeof *tr->s_row);
+	if (!tr->type || !tr->train_of || !tr->s_row)
 		fail = 1;
 #define A(f, m) tr->f = dalloc((m) * nn, &fail)
 	A(motor, 1); A(m_car, 1); A(inv_m_eff, 1); A(aero, 1); A(half_len, 1);
@@ -247,6 +251,7 @@ rhs_2d(const struct train *tr, const double *y, double *dydt)
 	double *restrict Ffx = a + tr->o_fx, *restrict Ffz = a + tr->o_fz, *restrict Mf = a + tr->o_fth;
 	double *restrict Fwx = a + tr->o_wx, *restrict Fwz = a + tr->o_wz, *restrict dom = dydt + tr->o_om;
 	double *tb = tr->s_tb_car;
+	size_t *restrict row = tr->s_row;
 	size_t i, k;
 
 	/* Kinematics: the positions' derivatives are the velocities. */
@@ -254,25 +259,36 @@ rhs_2d(const struct train *tr, const double *y, double *dydt)
 	train_tb_cars(tr, y, tb);
 
 	/*
+	 * Track rows: a car whose rear and front wheelsets lie in one track
+	 * section has all seven bodies in it (one look-up for all); a car on a
+	 * section boundary looks every body up.  Exact either way.
+	 */
+	for (i = 0; i < n; i++) {
+		size_t r0 = track_row(trk, wx[4 * i + 3]);
+
+		row[i] = trk->x_m[r0 + 1] > wx[4 * i] ? r0 : SIZE_MAX;
+	}
+
+	/*
 	 * Wheel-rail contact, one wheelset at a time (branch-free): Hertz
 	 * normal force, Polach creep force, spin J*omega' = T - r*F_x with the
 	 * car's T/B force shared by its four axles (T = F_car*r/4).
 	 */
 	for (k = 0; k < nw; k++) {
-		size_t row = track_row(trk, wx[k]);
+		size_t rw = row[k >> 2] != SIZE_MAX ? row[k >> 2] : track_row(trk, wx[k]);
 		double eta = irregularity_at(tr->irr, wx[k]);
 		double sq, nrm, fc, vden = vwx[k] > TRAIN_VMIN_MPS ? vwx[k] : TRAIN_VMIN_MPS;
 		double w = g * tr->mw[k];
 
 		nrm = wheelrail_normal(&tr->wr, tr->delta0[k] + eta - wz[k], &sq);
 		fc = wheelrail_creep(&tr->wr, nrm, sq, vden, om[k] * tr->r[k]);
-		Fwx[k] = fc - w * trk->sin_slope[row];
-		Fwz[k] = nrm - w * trk->cos_slope[row];
+		Fwx[k] = fc - w * trk->sin_slope[rw];
+		Fwz[k] = nrm - w * trk->cos_slope[rw];
 		dom[k] = (0.25 * tb[k >> 2] * tr->r[k] - tr->r[k] * fc) * tr->inv_jw[k];
 	}
 
 	for (i = 0; i < n; i++) {
-		size_t rb = track_row(trk, bx[i]);
+		size_t rb = row[i] != SIZE_MAX ? row[i] : track_row(trk, bx[i]);
 		double hs_b = tr->h_sec_b[i], hs_f = tr->h_sec_f[i], hp_f = tr->h_prim_f[i];
 		double as = tr->half_spacing[i], bw = tr->half_wheelbase[i];
 		const double ps = tr->ps[i], ksz = tr->ksz[i], csz = tr->csz[i];
@@ -295,7 +311,7 @@ rhs_2d(const struct train *tr, const double *y, double *dydt)
 #endif
 		for (j = 0; j < 2; j++) {
 			size_t f = 2 * i + (size_t)j;
-			size_t rf = track_row(trk, fx[f]);
+			size_t rf = row[i] != SIZE_MAX ? row[i] : track_row(trk, fx[f]);
 			double s = j == 0 ? 1.0 : -1.0;
 			double dz, ddz, e, de, fsz, fsx, ffx, ffz, mf;
 

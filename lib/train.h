@@ -84,6 +84,7 @@ struct train {
 	double *mw, *inv_mw, *inv_jw, *r, *delta0;
 	/* scratch (n each) */
 	double *s_tb_car, *s_sin_b, *s_cos_b, *s_curve;
+	size_t *s_row;              /* track row of a car lying in one section, or SIZE_MAX */
 
 	struct wheelrail_coef wr;
 	struct draftgear_coef dg;
