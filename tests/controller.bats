@@ -310,6 +310,15 @@ below() {
 	# Two separate contact episodes; the largest force 8.5 kN (magnitude).
 	assert_line "decouple_end=released mode=0 cmd=0 decoupling_time_s=3 impacts=2 max_impact_force_N=8500 first_impact_s=4"
 	assert_line "bad_process=-1"
+	assert_line "bad_command=-1"
+}
+
+@test "coupling: a release while the gap is already open is also the decoupling time" {
+	run -0 "$DC" coupling
+	# Latched with gap 1 mm (tension) before the command: still latched.
+	assert_line "apart_before=latched"
+	# COUPLING_EV_RELEASE | COUPLING_EV_SEPARATE = 2 | 4.
+	assert_line "apart_event ev=6"
 }
 
 # --- the T/B envelope ---

@@ -331,7 +331,14 @@ coupling_check(void)
 	    coupling_state_name(c.state), coupling_mode(&c),
 	    coupling_commander(&c), c.decoupling_time_s, c.impacts,
 	    c.max_impact_force_N, c.first_impact_time_s);
+	/* Released while already apart: release and separation together. */
+	if (coupling_init(&c, COUPLING_DECOUPLE, 0.5) != 0)
+		return 1;
+	(void)coupling_update(&c, 0.0, 0.001, 100);
+	printf("apart_before=%s\n", coupling_state_name(c.state));
+	printf("apart_event ev=%d\n", coupling_update(&c, 1.0, 0.001, 0));
 	printf("bad_process=%d\n", coupling_init(&c, 7, 0));
+	printf("bad_command=%d\n", coupling_init(&c, COUPLING_DECOUPLE, NAN));
 	return 0;
 }
 
