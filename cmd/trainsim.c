@@ -5,6 +5,7 @@
 #include <err.h>
 #include <getopt.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -133,6 +134,39 @@ write_header(struct csvout *out, const struct train *tr, int full)
 	return rc;
 }
 
+/* sample()'s status when a SIGINT/SIGTERM asked to stop. */
+#define SAMPLE_STOPPED 3
+
+/* Set by SIGINT/SIGTERM; sample() stops the run at the next row. */
+static volatile sig_atomic_t stop_signal;
+
+static void
+on_stop_signal(int sig)
+{
+	stop_signal = sig;
+}
+
+/*
+ * Catches SIGINT and SIGTERM (unless ignored, as under nohup) so that an
+ * interrupted run ends after a whole row; a second signal kills.
+ */
+static void
+catch_stop_signals(void)
+{
+	static const int sigs[] = { SIGINT, SIGTERM };
+	struct sigaction sa, old;
+	size_t i;
+
+	memset(&sa, 0, sizeof(sa));
+	sa.sa_handler = on_stop_signal;
+	sa.sa_flags = SA_RESTART | SA_RESETHAND;
+	sigemptyset(&sa.sa_mask);
+	for (i = 0; i < sizeof(sigs) / sizeof(sigs[0]); i++)
+		if (sigaction(sigs[i], NULL, &old) == 0 &&
+		    old.sa_handler != SIG_IGN)
+			sigaction(sigs[i], &sa, NULL);
+}
+
 static int
 sample(void *ctx, struct sim *s)
 {
@@ -142,6 +176,8 @@ sample(void *ctx, struct sim *s)
 	int two = tr->ntrains == 2, i, rc = 0;
 	double ref[4];
 
+	if (stop_signal)
+		return SAMPLE_STOPPED;
 	rc |= csvout_num(out, s->t_s);
 	if (two)
 		rc |= csvout_num(out, sim_gap(s));
@@ -583,7 +619,14 @@ main(int argc, char *argv[])
 	}
 	if (write_header(&o->out, &s.train, full) < 0)
 		errx(1, "stdout: %s", o->out.err);
+	catch_stop_signals();
 	rc = sim_run(&s, sample, o, msg, sizeof msg);
+	if (rc == SAMPLE_STOPPED) {
+		if (csvout_flush(&o->out) < 0)
+			errx(1, "stdout: %s", o->out.err);
+		errx(128 + stop_signal, "interrupted at t = %.17g s: the output "
+		    "ends with the row before", s.t_s);
+	}
 	if (rc == 2) {
 		(void)csvout_flush(&o->out);
 		errx(1, "%s", dc.err);
