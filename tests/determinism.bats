@@ -41,3 +41,15 @@ twice() {
 	run -0 twice pipe pipeline
 	[ "$(wc -l <"$T/pipe.1")" -eq 2 ]
 }
+
+@test "determinism: trainsim with a seed, twice, same bytes; another seed differs" {
+	"$BIN/gapref" --shape tanh --process couple --dt 0.1 2>/dev/null >"$T/ref.csv"
+	run -0 twice dyn "$BIN/trainsim" --model lumped --duration 20 --seed 7 "$T/ref.csv"
+	run -0 twice two "$BIN/trainsim" --train coupled --duration 2 --seed 3 --full
+	# The seed reaches the output (radio delays, sensors, track), so
+	# the test above could see a stray source of randomness.
+	"$BIN/trainsim" --model lumped --duration 20 --seed 8 "$T/ref.csv" >"$T/dyn.8" 2>/dev/null
+	run -1 cmp -s "$T/dyn.1" "$T/dyn.8"
+	"$BIN/trainsim" --train coupled --duration 2 --seed 4 --full >"$T/two.4"
+	run -1 cmp -s "$T/two.1" "$T/two.4"
+}
