@@ -577,6 +577,7 @@ main(int argc, char *argv[])
 	if (print) {
 		if (params_write(&p, &o->out) < 0 || csvout_flush(&o->out) < 0)
 			errx(1, "stdout: %s", o->out.err);
+		free(o);
 		return 0;
 	}
 
