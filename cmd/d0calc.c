@@ -9,6 +9,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -30,6 +31,45 @@ static const char *const result_columns[] = {
 #define NRESULTS ((int)(sizeof(result_columns) / sizeof(result_columns[0])))
 
 enum { OPT_HELP = 256, OPT_VERSION, OPT_PRECISION, OPT_PARAM };
+
+/* Set by SIGINT/SIGTERM; the row loop stops at the next row boundary. */
+static volatile sig_atomic_t stop_signal;
+
+static void
+on_stop_signal(int sig)
+{
+	stop_signal = sig;
+}
+
+/*
+ * Catches SIGINT and SIGTERM (unless ignored, as under nohup) so that an
+ * interrupted run ends after a whole row; a second signal kills.
+ */
+static void
+catch_stop_signals(void)
+{
+	static const int sigs[] = { SIGINT, SIGTERM };
+	struct sigaction sa, old;
+	size_t i;
+
+	memset(&sa, 0, sizeof(sa));
+	sa.sa_handler = on_stop_signal;
+	sa.sa_flags = SA_RESTART | SA_RESETHAND;
+	sigemptyset(&sa.sa_mask);
+	for (i = 0; i < sizeof(sigs) / sizeof(sigs[0]); i++)
+		if (sigaction(sigs[i], NULL, &old) == 0 &&
+		    old.sa_handler != SIG_IGN)
+			sigaction(sigs[i], &sa, NULL);
+}
+
+/* Ends a --help or --version run: exit 0, or 1 when stdout failed. */
+static _Noreturn void
+exit_after_stdout(void)
+{
+	if (fflush(stdout) != 0 || ferror(stdout))
+		err(1, "write error");
+	exit(0);
+}
 
 static void
 usage(void)
@@ -123,7 +163,14 @@ run_file(struct csvout *out, const char *path, const struct d0_params *base)
 			errx(1, "%s:%ld: %s: unknown column (not a parameter)",
 			    csvin_name(in), csvin_line(in), name);
 	}
+	catch_stop_signals();
 	while ((r = csvin_next(in)) == 1) {
+		if (stop_signal) {
+			write_or_die(out, csvout_flush(out));
+			errx(128 + stop_signal, "interrupted at %s:%ld: the output "
+			    "ends with the row before", csvin_name(in),
+			    csvin_line(in));
+		}
 		p = *base;
 		for (i = 0; i < D0_NPARAMS; i++) {
 			if (colof[i] < 0)
@@ -210,10 +257,10 @@ main(int argc, char *argv[])
 			break;
 		case OPT_HELP:
 			fputs(USAGE, stdout);
-			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
+			exit_after_stdout();
 		case OPT_VERSION:
 			printf("d0calc %s\n", DYNCOUPLE_VERSION);
-			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
+			exit_after_stdout();
 		case ':':
 			warnx("%s: missing value", argv[optind - 1]);
 			usage();

@@ -101,3 +101,13 @@ sigint_run() {
 	run -0 cat "$T/err"
 	assert_output ''
 }
+
+@test "faults: SIGINT mid-run on d0calc: exit 130, the input line, only whole rows" {
+	d0sets 20000 >"$T/sets.csv"   # 4 MB out: blocked on the pipe at 0.4 s
+	run -0 sigint_run "$T" "$BIN/d0calc" "$T/sets.csv"
+	assert_line 'status 130'
+	run -0 cat "$T/err"
+	assert_output --regexp "^d0calc: interrupted at $T/sets.csv:[0-9]+: the output ends with the row before$"
+	[ "$(wc -c <"$T/out")" -gt 65536 ]
+	run -0 whole_rows "$T/out" 15
+}
