@@ -80,6 +80,15 @@ catch_stop_signals(void)
 			sigaction(sigs[i], &sa, NULL);
 }
 
+/* Ends a --help or --version run: exit 0, or 1 when stdout failed. */
+static _Noreturn void
+exit_after_stdout(void)
+{
+	if (fflush(stdout) != 0 || ferror(stdout))
+		err(1, "write error");
+	exit(0);
+}
+
 static void
 usage(void)
 {
@@ -236,10 +245,10 @@ parse_args(int argc, char *argv[], struct args *a)
 			break;
 		case OPT_HELP:
 			fputs(USAGE, stdout);
-			exit(fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1);
+			exit_after_stdout();
 		case OPT_VERSION:
 			printf("gapref %s\n", DYNCOUPLE_VERSION);
-			exit(fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1);
+			exit_after_stdout();
 		case ':':
 			warnx("%s: missing value", argv[optind - 1]);
 			usage();

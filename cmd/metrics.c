@@ -53,6 +53,15 @@ struct labels {
 	char buf[MAX_LABELS][LABEL_LEN];
 };
 
+/* Ends a --help or --version run: exit 0, or 1 when stdout failed. */
+static _Noreturn void
+exit_after_stdout(void)
+{
+	if (fflush(stdout) != 0 || ferror(stdout))
+		err(1, "write error");
+	exit(0);
+}
+
 static void
 usage(void)
 {
@@ -283,10 +292,10 @@ main(int argc, char *argv[])
 			break;
 		case OPT_HELP:
 			fputs(USAGE, stdout);
-			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
+			exit_after_stdout();
 		case OPT_VERSION:
 			printf("metrics %s\n", DYNCOUPLE_VERSION);
-			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
+			exit_after_stdout();
 		case ':':
 			warnx("%s: missing value", argv[optind - 1]);
 			usage();

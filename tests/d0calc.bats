@@ -151,6 +151,8 @@ synopsis_of_man() {
 }
 
 @test "d0calc: writing to /dev/full exits 1" {
+	run -1 sh -c "'$BIN/d0calc' --help >/dev/full"
+	assert_output "d0calc: write error: No space left on device"
 	run -1 sh -c "'$BIN/d0calc' >/dev/full"
 	assert_output --partial "d0calc: write error: No space left on device"
 }

@@ -347,6 +347,8 @@ PY
 }
 
 @test "gapref: writing to /dev/full exits 1" {
+	run -1 sh -c "'$BIN/gapref' --help >/dev/full"
+	assert_output "gapref: write error: No space left on device"
 	run -1 sh -c "'$BIN/gapref' --shape exp --process couple >/dev/full 2>&1 | cat >&2; '$BIN/gapref' --shape exp --process couple 2>&1 >/dev/full"
 	assert_output --partial "gapref: write error: No space left on device"
 }

@@ -236,6 +236,8 @@ sine_stream() {
 }
 
 @test "metrics: writing to /dev/full exits 1" {
+	run -1 sh -c "'$BIN/metrics' --help >/dev/full"
+	assert_output "metrics: write error: No space left on device"
 	run -1 sh -c "'$BIN/gapref' --shape exp --process couple 2>/dev/null | '$BIN/metrics' >/dev/full"
 	assert_output "metrics: write error: No space left on device"
 }
