@@ -245,7 +245,7 @@ dcsim_follower_command(void *ctx, const struct sim_observation *o)
 	in.gap_meas_m = d->gap_meas_m;
 	in.leader_v_mps = vl;
 	in.leader_a_mps2 = al;
-	in.leader_jerk_mps3 = 0;
+	in.leader_jerk_mps3 = NAN;      /* not transmitted */
 	in.v_mps = o->follower_v_mps;
 	in.a_mps2 = isfinite(o->follower_acc_mps2) ? o->follower_acc_mps2 : 0.0;
 	in.tb_force_N = NAN;
