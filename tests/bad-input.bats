@@ -427,8 +427,12 @@ mk() { printf "$2" >"$T/$1"; }
 }
 
 @test "bad option trainsim: --set unknown key, not a number, not key=value" {
-	# (Dotted keys such as trailer.body_mass_kg are refused by the key
-	# rule of opt_label as things stand: reported, not tested here.)
+	run -2 "$BIN/trainsim" --train coupled --set trailer.body_mass_kg=heavy
+	assert_line --index 0 "trainsim: --set: not a number: 'trailer.body_mass_kg=heavy'"
+	run -2 "$BIN/trainsim" --train coupled --set no.such_kg=1
+	assert_line --index 0 "trainsim: --set: unknown parameter: 'no.such_kg'"
+	run -2 "$BIN/trainsim" --train coupled --set trailer.body_mass_kg=-5
+	assert_line --index 0 "trainsim: --set: trailer.body_mass_kg: must be > 0: '-5'"
 	run -2 "$BIN/trainsim" --train coupled --set nosuch=1
 	assert_line --index 0 "trainsim: --set: unknown parameter: 'nosuch'"
 	run -2 "$BIN/trainsim" --train coupled --set mass
@@ -505,4 +509,20 @@ mk() { printf "$2" >"$T/$1"; }
 	run -1 "$BIN/d0calc" "$T/a.csv"
 	assert_line 'd0calc: '"$T"'/a.csv:3: the result overflows (parameters too large)'
 	refute_output --regexp '(nan|inf)'
+}
+
+@test "bad file trainsim: a gap reference without its columns, repeated time, too short, empty" {
+	mk r1.csv 't_s,gap_m\n0,30\n1,29\n'
+	run -1 "$BIN/trainsim" --model lumped "$T/r1.csv"
+	assert_output --regexp "^trainsim: $T/r1.csv:1: gap_rate_mps: missing column"
+	mk r3.csv "$GH"'\n0,30,0,0,0\n0,29,0,0,0\n'
+	run -1 "$BIN/trainsim" --model lumped "$T/r3.csv"
+	assert_output "trainsim: $T/r3.csv:3: t_s: time does not increase: '0'"
+	mk r5.csv "$GH"'\n0,30,0,0,0\n'
+	run -1 "$BIN/trainsim" --model lumped "$T/r5.csv"
+	assert_output --partial "trainsim: $T/r5.csv: "
+	run -1 "$BIN/trainsim" --model lumped </dev/null
+	assert_output 'trainsim: <stdin>: empty input (no header)'
+	run -2 "$BIN/trainsim" --model lumped "$T/r3.csv" "$T/r5.csv"
+	assert_line --index 0 "trainsim: unexpected operand: '$T/r5.csv'"
 }
