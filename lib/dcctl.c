@@ -171,6 +171,7 @@ dcctl_init(struct dcctl *c, const struct dcctl_params *p)
 	c->gap_near = 0;
 	c->u_N = c->u_raw_N = 0;
 	c->started = c->fresh = c->tracking = 0;
+	c->t_prev_s = -HUGE_VAL;
 	c->v_prev_mps = c->rel_v_prev_mps = 0;
 	c->ref_jerk_prev_mps3 = c->leader_acc_f_mps2 = c->leader_jerk_f_mps3 = 0;
 	c->e_m = c->e_rate_mps = c->e_acc_mps2 = c->s_mps2 = 0;
@@ -206,6 +207,7 @@ dcctl_start(struct dcctl *c, const struct dcctl_input *in, double fa_now_N)
 		    c->p.meas_std_far_m * c->p.meas_std_far_m;
 	}
 	c->tracking = 0;
+	c->t_prev_s = in->t_s;
 	c->v_hat_mps = in->v_mps;
 	c->fa_hat_N = fa_now_N;
 	c->u_N = c->u_raw_N = fa_now_N;
@@ -327,9 +329,27 @@ leader_filter(struct dcctl *c, const struct dcctl_input *in)
 	c->leader_jerk_f_mps3 += w * w * dt * r;
 }
 
-void
-dcctl_track(struct dcctl *c, const struct dcctl_input *in, double applied_N)
+/*
+ * The input with dt_s taken from the time stamps when the caller gave
+ * none (see the header); FIXED holds the copy.
+ */
+static const struct dcctl_input *
+with_dt(const struct dcctl *c, const struct dcctl_input *in,
+    struct dcctl_input *fixed)
 {
+	if (in->dt_s > 0 || !c->started || !(in->t_s > c->t_prev_s))
+		return in;
+	*fixed = *in;
+	fixed->dt_s = in->t_s - c->t_prev_s;
+	return fixed;
+}
+
+void
+dcctl_track(struct dcctl *c, const struct dcctl_input *in0, double applied_N)
+{
+	struct dcctl_input fixed;
+	const struct dcctl_input *in = with_dt(c, in0, &fixed);
+
 	if (!c->started || c->fresh) {
 		c->tracking = 0;
 		dcctl_start(c, in, isfinite(in->tb_force_N) ? in->tb_force_N :
@@ -345,6 +365,7 @@ dcctl_track(struct dcctl *c, const struct dcctl_input *in, double applied_N)
 		leader_filter(c, in);
 	}
 	c->tracking = 1;
+	c->t_prev_s = in->t_s;
 	c->v_hat_mps = in->v_mps;
 	c->v_prev_mps = in->v_mps;
 	c->u_N = c->u_raw_N = applied_N;
@@ -352,8 +373,10 @@ dcctl_track(struct dcctl *c, const struct dcctl_input *in, double applied_N)
 }
 
 double
-dcctl_step(struct dcctl *c, const struct dcctl_input *in)
+dcctl_step(struct dcctl *c, const struct dcctl_input *in0)
 {
+	struct dcctl_input fixed;
+	const struct dcctl_input *in = with_dt(c, in0, &fixed);
 	const struct dcctl_params *p = &c->p;
 	double phi[3], dphi[3], aF, fr_dot, e, ed, edd, s, u, umin, umax;
 	double m = p->mass_kg, snap, jL;
@@ -376,6 +399,7 @@ dcctl_step(struct dcctl *c, const struct dcctl_input *in)
 		leader_filter(c, in);
 	}
 	c->v_prev_mps = in->v_mps;
+	c->t_prev_s = in->t_s;
 
 	/* Step 4: errors and the sliding variable. */
 	c->fr_hat_N = dcctl_resistance(c, in->v_mps, in->grade_permille);

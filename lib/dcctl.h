@@ -56,6 +56,10 @@
  *     integrator of the tracking error; its memory (fa_hat) is driven by
  *     the saturated command, so nothing winds up while saturated.
  *
+ * dt_s: the time since the last call of dcctl_step or dcctl_track; when
+ * it is <= 0 the controller takes t_s minus the last call's t_s (nothing
+ * advances when that is not positive either).
+ *
  * Sign conventions: gap = x_leader_rear - x_follower_front, so gap' =
  * vL - vF and gap'' = aL - aF; forces traction positive, brake negative.
  * The gap reference in the input already includes the RG@CI / RG@DI
@@ -119,7 +123,7 @@ enum dcctl_gap_sensor {
 /* One observation, at the control rate. */
 struct dcctl_input {
 	double t_s;
-	double dt_s;                    /* since the last call; <= 0: no advance */
+	double dt_s;                    /* since the last call; <= 0: from t_s */
 	double gap_meas_m;              /* measured gap (noisy) */
 	int gap_sensor;                 /* enum dcctl_gap_sensor; 0: auto */
 	double leader_v_mps;            /* as received, brought to now */
@@ -148,6 +152,7 @@ struct dcctl {
 	int started;
 	int fresh;                      /* started, no step yet */
 	int tracking;                   /* dcctl_track ran since the last step */
+	double t_prev_s;                /* t_s of the last call */
 	double v_prev_mps;              /* own speed at the last call */
 	double rel_v_prev_mps;          /* vL - vF at the last call */
 	double theta_rate_N_per_s[3];   /* last adaptation rate */

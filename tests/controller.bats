@@ -97,6 +97,14 @@ below() {
 	below "$(awk -v x="$(v first_jump_N)" 'BEGIN { print x < 0 ? -x : x }')" 112
 }
 
+@test "dcctl: dt_s = 0 takes the step from the time stamps (as a caller that does not track dt)" {
+	pm --shape exp --process decouple --latched-until 20 --noise --seed 4
+	a=$(v max_trans_m)
+	pm --shape exp --process decouple --latched-until 20 --noise --seed 4 --dt-from-time
+	# Same run up to the rounding of t - t_prev (1e-9 m allowed).
+	assert_close "$(v max_trans_m)" "$a" 0 1e-9
+}
+
 # --- adaptation ---
 
 @test "dcctl: resistance prior 30 % high: the adaptation brings the error below 1 mm within the 30 s hold" {

@@ -256,7 +256,7 @@ usage(void)
 	    "    [--dt-ctl S] [--settle S] [--measured-acc] [--trace]\n"
 	    "    [--filter-far W] [--filter-near W] [--pole W] [--adapt-rate W]\n"
 	    "    [--leader-filter W] [--no-leader-jerk] [--sensor-unknown]\n"
-	    "    [--latched-until S] [--leader-acc-noise STD]\n");
+	    "    [--latched-until S] [--leader-acc-noise STD] [--dt-from-time]\n");
 	exit(2);
 }
 
@@ -306,6 +306,7 @@ main(int argc, char **argv)
 		{ "leader-filter", required_argument, NULL, 'W' },
 		{ "no-leader-jerk", no_argument, NULL, 'J' },
 		{ "leader-acc-noise", required_argument, NULL, 'V' },
+		{ "dt-from-time", no_argument, NULL, 'D' },
 		{ "filter-far", required_argument, NULL, 'F' },
 		{ "filter-near", required_argument, NULL, 'N' },
 		{ "pole", required_argument, NULL, 'K' },
@@ -335,7 +336,7 @@ main(int argc, char **argv)
 	double latched_until = 0, acc_noise = 0, u_prev = NAN, du2 = 0;
 	long ndu = 0;
 	gsl_rng *vib;
-	int send_jerk = 1, sensor_known = 1, o, idx, leader = 0, noise = 0, trace = 0, nsub = 5, i;
+	int dt_from_time = 0, send_jerk = 1, sensor_known = 1, o, idx, leader = 0, noise = 0, trace = 0, nsub = 5, i;
 	long step;
 
 	memset(&r, 0, sizeof r);
@@ -394,6 +395,7 @@ main(int argc, char **argv)
 			cp.leader_filter_radps = optd("--leader-filter", 0, 1e3);
 			break;
 		case 'J': send_jerk = 0; break;
+		case 'D': dt_from_time = 1; break;
 		case 'V': acc_noise = optd("--leader-acc-noise", 0, 10); break;
 		case 'L': latched_until = optd("--latched-until", 0, 1e4); break;
 		case 'F': cp.filter_far_radps = optd("--filter-far", 0, 100); break;
@@ -528,7 +530,7 @@ main(int argc, char **argv)
 				xr = xl, vr = vl, ar = al;
 		}
 		in.t_s = t;
-		in.dt_s = dt_ctl;
+		in.dt_s = dt_from_time ? 0 : dt_ctl;
 		in.gap_meas_m = xr - fol.x_m + sensors_gap_error(&sn, t, gap);
 		in.gap_sensor = !sensor_known ? DCCTL_SENSOR_AUTO :
 		    sn.regime ? DCCTL_SENSOR_GNSS : DCCTL_SENSOR_INTERTRAIN;
