@@ -42,6 +42,12 @@ synopsis_of_man() {
 	assert_line "motor.body_mass_kg,40000,kg,assumed (MODEL.md)"
 }
 
+@test "trainsim: force elements against closed forms (draft gear, envelopes, Rockl, Davis, Hertz, Polach, track)" {
+	run -0 "$TBIN/trainsim_units"
+	echo "$output"
+	assert_line "0 failure(s)"
+}
+
 @test "trainsim: static equilibrium: normal forces = weight (0.1 %), closed-form deflections, at rest" {
 	run -0 "$TBIN/trainsim_statics"
 	echo "$output"
