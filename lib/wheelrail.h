@@ -65,6 +65,12 @@ wheelrail_atan(double x)
 	    4.853903996359136964868e2, 1.945506571482613964425e2 };
 	double t = fabs(x), y = 0.0, z, w;
 
+	/* Small arguments (the creep law while rolling): the Taylor series to
+	 * x^9, truncation x^10/11 < 5.4e-17 relative below 0.03. */
+	if (t < 0.03) {
+		z = x * x;
+		return x * (1.0 - z * (1.0 / 3.0 - z * (1.0 / 5.0 - z * (1.0 / 7.0 - z * (1.0 / 9.0)))));
+	}
 	if (t > 2.41421356237309504880) {
 		y = M_PI_2;
 		t = -1.0 / t;
