@@ -67,8 +67,10 @@ irregularity_build(struct irregularity *irr, const struct irregularity_params *p
 	irr->n = n;
 	irr->x0_m = x_from_m;
 	irr->inv_h = 1.0 / h;
-	if (!enabled)
+	if (!enabled) {
+		irr->inv_h = 0.0;       /* every position reads eta_m[0] = 0 */
 		return 0;
+	}
 	if ((rng = gsl_rng_alloc(gsl_rng_mt19937)) == NULL) {
 		irregularity_free(irr);
 		snprintf(err, errlen, "irregularity: out of memory");

@@ -18,6 +18,7 @@
 #ifndef IRREGULARITY_H
 #define IRREGULARITY_H
 
+#include <math.h>
 #include <stddef.h>
 
 struct irregularity_params {
@@ -46,6 +47,29 @@ void irregularity_free(struct irregularity *irr);
 
 /* The band's RMS (m) in closed form. */
 double irregularity_rms_closed_form(const struct irregularity_params *p);
+
+/* First and last position (m) the table covers. */
+static inline double irregularity_start_m(const struct irregularity *irr) { return irr->x0_m; }
+static inline double
+irregularity_end_m(const struct irregularity *irr)
+{
+	return irr->inv_h > 0.0 ? irr->x0_m + (double)(irr->n - 1) / irr->inv_h : HUGE_VAL;
+}
+
+/*
+ * Profile (m) at X_M without the clamp, for the right-hand side: X_M must
+ * lie in [irregularity_start_m, irregularity_end_m] (train_check keeps the
+ * train 10 m inside).  A perfect rail (ENABLED = 0) has inv_h = 0 and
+ * reads its zero at any position.
+ */
+static inline double
+irregularity_at_unchecked(const struct irregularity *irr, double x_m)
+{
+	double p = (x_m - irr->x0_m) * irr->inv_h;
+	size_t i = (size_t)p;
+
+	return irr->eta_m[i] + (p - (double)i) * (irr->eta_m[i + 1] - irr->eta_m[i]);
+}
 
 /* Profile (m) at X_M; clamped to the table. */
 static inline double

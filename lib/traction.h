@@ -43,13 +43,21 @@ traction_brake_limit_N(const struct traction_params *p, double v_mps)
 	return f * fade;
 }
 
-/* One car's share DEMAND_N saturated to the envelope at V_MPS. */
+/* One car's share DEMAND_N saturated to the envelope at V_MPS (the two
+ * limits above with one reciprocal of the speed). */
 static inline double
 traction_saturate_N(const struct traction_params *p, double demand_N, double v_mps)
 {
-	double hi = traction_limit_N(p, v_mps);
-	double lo = -traction_brake_limit_N(p, v_mps);
+	double iv = 1.0 / (v_mps > 0.1 ? v_mps : 0.1);
+	double ft = p->traction_power_W * iv, fb = p->brake_power_W * iv;
+	double fade = v_mps / p->brake_fade_mps;
+	double hi, lo;
 
+	ft = ft < p->traction_fmax_N ? ft : p->traction_fmax_N;
+	fb = fb < p->brake_fmax_N ? fb : p->brake_fmax_N;
+	fade = fade < 0.0 ? 0.0 : (fade > 1.0 ? 1.0 : fade);
+	hi = ft;
+	lo = -fb * fade;
 	return demand_N > hi ? hi : (demand_N < lo ? lo : demand_N);
 }
 

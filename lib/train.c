@@ -156,6 +156,8 @@ train_init(struct train *tr, int model, const struct model_params *p,
 		snprintf(err, errlen, "consist: every train needs at least one motor car");
 		return -1;
 	}
+	tr->inv_nmotor[0] = 1.0 / tr->nmotor[0];
+	tr->inv_nmotor[1] = tr->ntrains == 2 ? 1.0 / tr->nmotor[1] : 0.0;
 	if (model == TRAIN_MODEL_2D) {
 		tr->o_bx = 0;
 		tr->o_bz = nn;
@@ -185,8 +187,8 @@ train_tb_cars(const struct train *tr, const double *y, double *out)
 	double share[2];
 	int i;
 
-	share[0] = y[tr->o_fa] / tr->nmotor[0];
-	share[1] = tr->ntrains == 2 ? y[tr->o_fa + 1] / tr->nmotor[1] : 0.0;
+	share[0] = y[tr->o_fa] * tr->inv_nmotor[0];
+	share[1] = tr->ntrains == 2 ? y[tr->o_fa + 1] * tr->inv_nmotor[1] : 0.0;
 	for (i = 0; i < tr->n; i++)
 		out[i] = tr->motor[i] *
 		    traction_saturate_N(&tr->tb[tr->type[i]], share[tr->train_of[i]], v[i]);
@@ -276,7 +278,7 @@ rhs_2d(const struct train *tr, const double *y, double *dydt)
 	 */
 	for (k = 0; k < nw; k++) {
 		size_t rw = row[k >> 2] != SIZE_MAX ? row[k >> 2] : track_row(trk, wx[k]);
-		double eta = irregularity_at(tr->irr, wx[k]);
+		double eta = irregularity_at_unchecked(tr->irr, wx[k]);
 		double sq, nrm, fc, vden = vwx[k] > TRAIN_VMIN_MPS ? vwx[k] : TRAIN_VMIN_MPS;
 		double w = g * tr->mw[k];
 
@@ -896,6 +898,15 @@ train_check(const struct train *tr, const double *y, char *err, size_t errlen)
 	}
 	if (tr->model != TRAIN_MODEL_2D)
 		return 0;
+	{
+		double front = y[tr->o_wx], rear = y[tr->o_wx + 4 * (size_t)n - 1];
+
+		CHECK(rear >= irregularity_start_m(tr->irr) + 1.0 &&
+		    front <= irregularity_end_m(tr->irr) - 10.0,
+		    "train at %.17g..%.17g m: beyond the rail profile built for the run "
+		    "(%.17g..%.17g m)", rear, front, irregularity_start_m(tr->irr),
+		    irregularity_end_m(tr->irr));
+	}
 	for (i = 0; i < n; i++) {
 		const double lim_z = 0.05, lim_th = 0.05;
 

@@ -62,6 +62,7 @@ struct train {
 	int end_mode;               /* enum train_coupler_mode */
 	double u_N[2];              /* T/B command of each train (input) */
 	int nmotor[2];
+	double inv_nmotor[2];
 	double mass_kg[2];          /* each train's mass */
 	size_t dim;
 

@@ -124,14 +124,15 @@ wheelrail_creep(const struct wheelrail_coef *c, double n_N, double sqrt_delta,
 {
 	double slip = omega_r_mps - v_mps;          /* slip velocity, m/s */
 	double w = fabs(slip);
-	double as = w / v_mps;                      /* |s| */
+
 	double bw = c->mu_b * w;
 	/* exp(-B*w): below 1e-3 (always while rolling, creepage < 5e-5) the
 	 * Taylor polynomial to x^4 is exact to 1e-16; exp only in real slip. */
 	double ex = bw < 1e-3 ?
 	    1.0 - bw * (1.0 - bw * (0.5 - bw * (1.0 / 6.0 - bw * (1.0 / 24.0)))) : exp(-bw);
 	double mu = c->mu0 * ((1.0 - c->mu_a) * ex + c->mu_a);
-	double eps = c->eps_k * as / (mu * sqrt_delta + 1e-300);
+	/* eps = K*|s|/(mu*sqrt(delta)), |s| = w/v: one division */
+	double eps = c->eps_k * w / (v_mps * mu * sqrt_delta + 1e-300);
 	double kae = c->ka * eps;
 	double g = kae / (1.0 + kae * kae) + wheelrail_atan(c->ks * eps);
 	double f = c->two_over_pi * n_N * mu * g;
