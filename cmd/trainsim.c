@@ -642,8 +642,11 @@ main(int argc, char *argv[])
 	}
 	if (csvout_flush(&o->out) < 0)
 		errx(1, "stdout: %s", o->out.err);
-	if (two == 2)
+	if (two == 2) {
 		dynamic_report(&dc);
+		dcsim_free(&dc);
+		dcref_free(&ref);
+	}
 	sim_free(&s);
 	track_free(&track);
 	consist_free(&base);

@@ -42,11 +42,8 @@ setup() {
 }
 
 @test "valgrind: a short dynamic trainsim run from a gap reference" {
-	# Leaks are not counted here (yet): trainsim's dynamic run does not
-	# free the reference (dcref_read) nor the dcsim's random generators
-	# (comms_init, sensors_init).  Invalid accesses and uninitialised
-	# values still fail the run.
-	VG=(valgrind -q --error-exitcode=99 --leak-check=no)
+	# (This run leaked the reference and the dcsim's random generators
+	# until trainsim freed them at the end.)
 	"$BIN/gapref" --shape tanh --process couple --dt 0.1 2>/dev/null >"$T/ref.csv"
 	run -0 bash -c '"${@:3}" "$1/trainsim" --model lumped --duration 0.5 --rate 20 "$2/ref.csv" >"$2/ts.csv"' _ "$BIN" "$T" "${VG[@]}"
 	[ "$(wc -l <"$T/ts.csv")" -ge 10 ]
