@@ -52,7 +52,7 @@ ode_rk4_step_k1(struct ode_rk4 *s, const struct ode_system *sys, double t, doubl
 	 * which lets the compiler vectorise the updates. */
 	double *restrict k1 = s->k1, *restrict k2 = s->k2, *restrict k3 = s->k3;
 	double *restrict k4 = s->k4, *restrict yt = s->ytmp, *restrict yy = y;
-	double h2 = 0.5 * h, h6 = h / 6.0;
+	double h2 = 0.5 * h, h6 = h / 6.0, h3 = h / 3.0;
 	int rc;
 
 	if (k1_known)
@@ -72,6 +72,6 @@ ode_rk4_step_k1(struct ode_rk4 *s, const struct ode_system *sys, double t, doubl
 	if ((rc = sys->rhs(t + h, yt, k4, sys->params)) != 0)
 		return rc;
 	for (i = 0; i < n; i++)
-		yy[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+		yy[i] = yy[i] + h6 * (k1[i] + k4[i]) + h3 * (k2[i] + k3[i]);
 	return 0;
 }
