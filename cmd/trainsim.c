@@ -591,8 +591,11 @@ main(int argc, char *argv[])
 		base = cons;
 	}
 	if (two == 2 && dynamic_setup(&ref, &dp, &cfg, process, rg_given,
-	    duration_given, argc > 0 ? argv[0] : "-") < 0)
+	    duration_given, argc > 0 ? argv[0] : "-") < 0) {
+		consist_free(&base);
+		free(o);
 		return 1;
+	}
 	if (track_file ? track_read(&track, track_file, msg, sizeof msg) :
 	    default_track(&track, cfg.start_m, 1.2 * cfg.speed_mps * cfg.duration_s + 1000.0,
 	    msg, sizeof msg))
