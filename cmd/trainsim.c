@@ -518,10 +518,10 @@ main(int argc, char *argv[])
 			break;
 		case O_HELP:
 			usage(stdout);
-			return 0;
+			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
 		case O_VERSION:
 			printf("trainsim %s\n", DYNCOUPLE_VERSION);
-			return 0;
+			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
 		default:
 			usage(stderr);
 			return 2;

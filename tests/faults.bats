@@ -34,7 +34,7 @@ whole_rows() {
 }
 
 @test "faults: --help and --version to a full disk exit 1" {
-	for t in d0calc gapref metrics; do
+	for t in d0calc gapref metrics trainsim; do
 		run -1 bash -c '"$1" --help >/dev/full' _ "$BIN/$t"
 		run -1 bash -c '"$1" --version >/dev/full' _ "$BIN/$t"
 	done
