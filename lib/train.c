@@ -41,6 +41,7 @@ train_free(struct train *tr)
 	    &tr->h_prim_f, &tr->ps, &tr->ksz, &tr->csz, &tr->ksx, &tr->csx, &tr->pp,
 	    &tr->kpz, &tr->cpz, &tr->kpx, &tr->cpx, &tr->mf, &tr->inv_mf, &tr->inv_if,
 	    &tr->mw, &tr->inv_mw, &tr->inv_jw, &tr->r, &tr->delta0, &tr->s_tb_car,
+	    &tr->w_weight, &tr->w_r_inv_j, &tr->f_inv_m, &tr->f_inv_i,
 	    &tr->s_sin_b, &tr->s_cos_b, &tr->s_curve };
 	size_t i;
 
@@ -98,6 +99,7 @@ train_init(struct train *tr, int model, const struct model_params *p,
 	A(ps, 1); A(ksz, 1); A(csz, 1); A(ksx, 1); A(csx, 1); A(pp, 1); A(kpz, 1);
 	A(cpz, 1); A(kpx, 1); A(cpx, 1); A(mf, 1); A(inv_mf, 1); A(inv_if, 1);
 	A(mw, 4); A(inv_mw, 4); A(inv_jw, 4); A(r, 4); A(delta0, 4);
+	A(w_weight, 4); A(w_r_inv_j, 4); A(f_inv_m, 2); A(f_inv_i, 2);
 	A(s_tb_car, 1); A(s_sin_b, 1); A(s_cos_b, 1); A(s_curve, 1);
 #undef A
 	if (fail) {
@@ -149,6 +151,12 @@ train_init(struct train *tr, int model, const struct model_params *p,
 			tr->inv_jw[w] = 1.0 / v->wheelset_spin_inertia_kgm2;
 			tr->r[w] = v->wheel_radius_m;
 			tr->delta0[w] = s->hertz_defl_m;
+			tr->w_weight[w] = v->wheelset_mass_kg * p->g_mps2;
+			tr->w_r_inv_j[w] = v->wheel_radius_m / v->wheelset_spin_inertia_kgm2;
+		}
+		for (k = 0; k < 2; k++) {
+			tr->f_inv_m[2 * (size_t)i + (size_t)k] = 1.0 / v->frame_mass_kg;
+			tr->f_inv_i[2 * (size_t)i + (size_t)k] = 1.0 / v->frame_pitch_inertia_kgm2;
 		}
 	}
 	if (tr->nmotor[0] == 0 || (tr->ntrains == 2 && tr->nmotor[1] == 0)) {
@@ -280,13 +288,13 @@ rhs_2d(const struct train *tr, const double *y, double *dydt)
 		size_t rw = row[k >> 2] != SIZE_MAX ? row[k >> 2] : track_row(trk, wx[k]);
 		double eta = irregularity_at_unchecked(tr->irr, wx[k]);
 		double sq, nrm, fc, vden = vwx[k] > TRAIN_VMIN_MPS ? vwx[k] : TRAIN_VMIN_MPS;
-		double w = g * tr->mw[k];
+		double w = tr->w_weight[k];
 
 		nrm = wheelrail_normal(&tr->wr, tr->delta0[k] + eta - wz[k], &sq);
 		fc = wheelrail_creep(&tr->wr, nrm, sq, vden, om[k] * tr->r[k]);
 		Fwx[k] = fc - w * trk->sin_slope[rw];
 		Fwz[k] = nrm - w * trk->cos_slope[rw];
-		dom[k] = (0.25 * tb[k >> 2] * tr->r[k] - tr->r[k] * fc) * tr->inv_jw[k];
+		dom[k] = (0.25 * tb[k >> 2] - fc) * tr->w_r_inv_j[k];   /* (T - r*F)/J, T = F_car*r/4 */
 	}
 
 	for (i = 0; i < n; i++) {
@@ -385,9 +393,9 @@ rhs_2d(const struct train *tr, const double *y, double *dydt)
 		Mb[i] *= tr->inv_ib[i];
 	}
 	for (i = 0; i < 2 * n; i++) {
-		Ffx[i] *= tr->inv_mf[i >> 1];
-		Ffz[i] *= tr->inv_mf[i >> 1];
-		Mf[i] *= tr->inv_if[i >> 1];
+		Ffx[i] *= tr->f_inv_m[i];
+		Ffz[i] *= tr->f_inv_m[i];
+		Mf[i] *= tr->f_inv_i[i];
 	}
 	for (k = 0; k < nw; k++) {
 		Fwx[k] *= tr->inv_mw[k];

@@ -83,6 +83,8 @@ struct train {
 	double *mf, *inv_mf, *inv_if;
 	/* per wheelset */
 	double *mw, *inv_mw, *inv_jw, *r, *delta0;
+	double *w_weight, *w_r_inv_j;      /* m_w*g; r/J */
+	double *f_inv_m, *f_inv_i;         /* per frame: 1/m_f, 1/I_f */
 	/* scratch (n each) */
 	double *s_tb_car, *s_sin_b, *s_cos_b, *s_curve;
 	size_t *s_row;              /* track row of a car lying in one section, or SIZE_MAX */
