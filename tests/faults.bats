@@ -111,3 +111,12 @@ sigint_run() {
 	[ "$(wc -c <"$T/out")" -gt 65536 ]
 	run -0 whole_rows "$T/out" 15
 }
+
+@test "faults: a numerical blow-up stops trainsim: exit 1, a message, no nan written" {
+	# A feather-light trailer (1e-300 kg) makes the state diverge at once.
+	run -1 --separate-stderr "$BIN/trainsim" --train coupled --duration 0.5 --rate 10 --set trailer.body_mass_kg=1e-300
+	[[ "$stderr" =~ ^trainsim:\ .*not\ finite ]]
+	refute_output --regexp '(^|,)-?(nan|inf)(,|$)'
+	printf '%s\n' "$output" >"$T/out"
+	run -0 whole_rows "$T/out" "$(head -n 1 "$T/out" | awk -F, '{ print NF }')"
+}
