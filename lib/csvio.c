@@ -24,6 +24,8 @@
 
 #define CHUNK 65536
 
+static int wide_long_double(void);
+
 struct csvin {
 	FILE *fp;
 	int own;                 /* fclose at the end */
@@ -492,6 +494,7 @@ csvout_init(struct csvout *out, int fd, int precision)
 	memset(out, 0, offsetof(struct csvout, buf));
 	out->fd = fd;
 	out->precision = precision > 0 && precision <= 17 ? precision : 17;
+	out->fast = wide_long_double();
 	out->err[0] = '\0';
 }
 
@@ -563,80 +566,77 @@ put(struct csvout *out, const char *s, size_t n)
 }
 
 #if LDBL_MANT_DIG >= 64
-/*
- * 10^n as a long double for -350 <= n <= 350: the product of two correctly
- * rounded constants, relative error below 2.2e-19 (two roundings of the
- * 64-bit significand).
- */
-static long double
-pow10_ld(int n)
-{
-	static const long double lo[16] = {
-		1e0L, 1e1L, 1e2L, 1e3L, 1e4L, 1e5L, 1e6L, 1e7L, 1e8L, 1e9L,
-		1e10L, 1e11L, 1e12L, 1e13L, 1e14L, 1e15L,
-	};
-	static const long double hi[23] = {
-		1e0L, 1e16L, 1e32L, 1e48L, 1e64L, 1e80L, 1e96L, 1e112L,
-		1e128L, 1e144L, 1e160L, 1e176L, 1e192L, 1e208L, 1e224L,
-		1e240L, 1e256L, 1e272L, 1e288L, 1e304L, 1e320L, 1e336L,
-		1e352L,
-	};
-	int a = n < 0 ? -n : n;
-	long double p = lo[a % 16] * hi[a / 16];
-
-	return n < 0 ? 1.0L / p : p;
-}
+#include "csvio_pow10.h"
 
 /*
- * The bytes of snprintf("%.17g", v), about ten times faster.  The 17
+ * The bytes of snprintf("%.17g", v), several times faster.  The 17
  * significant digits are round(|v| * 10^(16-k)), computed in 64-bit
- * long double arithmetic: its error (below 2.2e-19 relative, 0.022 of a
- * unit of the 17th digit) can only change the result when the scaled value
- * lies within that distance of a rounding boundary, and there the
- * function leaves it to snprintf.  So the output is always snprintf's.
+ * long double arithmetic from a table of correctly rounded powers: its
+ * error (below 1.1e-19 relative, 0.011 of a unit of the 17th digit) can
+ * only change the result when the scaled value lies within that distance
+ * of a rounding boundary, and there (and for tiny numbers) the function
+ * leaves it to snprintf.  So the output is always snprintf's.
  */
 static int
 format17(char *buf, size_t n, double v)
 {
+	static const char pairs[] =
+	    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+	    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+	    "8081828384858687888990919293949596979899";
 	char dig[18], *p = buf;
-	long double a, scaled, fl, frac;
-	unsigned long long d;
-	int k, nd, i, x;
+	const long double two63 = 9223372036854775808.0L;
+	long double scaled, t, frac;
+	unsigned long long d, abits;
+	double a;
+	int k, nd, i, x, e2;
 
-	/* Where long double is not really wider (valgrind runs x87 code in
-	 * double precision), leave everything to snprintf. */
-	volatile long double probe = 1.0L;
-
-	probe += 1e-18L;
-	if (probe == 1.0L)
-		return -1;
 	a = fabs(v);
-	if (a == 0 || n < 32)
+	if (a == 0 || n < 32 || a < 1e-290)
 		return -1;
-	k = (int)floor(log10((double)a));
-	scaled = a * pow10_ld(16 - k);
+	/* k = floor(log10(a)) from the binary exponent, corrected below. */
+	memcpy(&abits, &a, sizeof(abits));
+	e2 = (int)((abits >> 52) & 0x7ff) - 1022;     /* a = m*2^e2, m in [0.5, 1) */
+	k = (int)floor((e2 - 1) * 0.30102999566398120);
+	if (16 - k < CSVIO_POW10_MIN || 16 - k > CSVIO_POW10_MAX)
+		return -1;
+	scaled = a * csvio_pow10[16 - k - CSVIO_POW10_MIN];
 	if (scaled >= 1e17L) {
 		k++;
-		scaled = a * pow10_ld(16 - k);
+		scaled = a * csvio_pow10[16 - k - CSVIO_POW10_MIN];
 	} else if (scaled < 1e16L) {
 		k--;
-		scaled = a * pow10_ld(16 - k);
+		if (16 - k > CSVIO_POW10_MAX)
+			return -1;
+		scaled = a * csvio_pow10[16 - k - CSVIO_POW10_MIN];
 	}
 	if (scaled < 1e16L || scaled >= 1e17L)
 		return -1;
-	fl = floorl(scaled);
-	frac = scaled - fl;
-	/* At most four roundings of 2^-64 each: |error| < 0.025 here. */
-	if (frac > 0.47L && frac < 0.53L)
+	/*
+	 * Round to an integer without touching the x87 control word: adding
+	 * 2^63 leaves a unit in the last place of the 64-bit significand, so
+	 * the sum is 2^63 + round(scaled) and its significand bits are the
+	 * integer (x87 extended format: the significand's 8 bytes come first).
+	 */
+	t = scaled + two63;
+	frac = scaled - (t - two63);
+	/* Two roundings of 2^-64 each (table, product): |error| < 0.012 here. */
+	if (frac > 0.48L || frac < -0.48L)
 		return -1;
-	d = (unsigned long long)fl + (frac > 0.5L);
+	memcpy(&d, &t, sizeof(d));
+	d -= 1ULL << 63;
 	if (d >= 100000000000000000ULL) {
 		d /= 10;
 		k++;
 	}
-	for (i = 16; i >= 0; i--) {
-		dig[i] = (char)('0' + d % 10);
-		d /= 10;
+	dig[0] = (char)('0' + d / 10000000000000000ULL);
+	d %= 10000000000000000ULL;
+	for (i = 15; i >= 1; i -= 2) {
+		unsigned r = (unsigned)(d % 100);
+
+		d /= 100;
+		dig[i] = pairs[2 * r];
+		dig[i + 1] = pairs[2 * r + 1];
 	}
 	nd = 17;
 	while (nd > 1 && dig[nd - 1] == '0')
@@ -651,7 +651,14 @@ format17(char *buf, size_t n, double v)
 			memcpy(p, dig + 1, (size_t)nd - 1);
 			p += nd - 1;
 		}
-		p += snprintf(p, 8, "e%c%02d", x < 0 ? '-' : '+', x < 0 ? -x : x);
+		*p++ = 'e';
+		*p++ = x < 0 ? '-' : '+';
+		if (x < 0)
+			x = -x;
+		if (x >= 100)
+			*p++ = (char)('0' + x / 100);
+		*p++ = (char)('0' + x / 10 % 10);
+		*p++ = (char)('0' + x % 10);
 	} else if (x < 0) {
 		*p++ = '0';
 		*p++ = '.';
@@ -673,16 +680,32 @@ format17(char *buf, size_t n, double v)
 }
 #endif
 
-int
-csvio_format_number(char *buf, size_t n, double v, int precision)
+/*
+ * 1 when long double arithmetic really has a 64-bit significand here:
+ * valgrind runs x87 code in double precision, and the fast path must then
+ * leave everything to snprintf.
+ */
+static int
+wide_long_double(void)
+{
+	volatile long double probe = 1.0L;
+
+	probe += 1e-18L;
+	return probe != 1.0L;
+}
+
+static int
+format_number(char *buf, size_t n, double v, int precision, int fast)
 {
 	int len = -1;
 
 	if (precision <= 0 || precision > 17)
 		precision = 17;
 #if LDBL_MANT_DIG >= 64
-	if (precision == 17)
+	if (precision == 17 && fast)
 		len = format17(buf, n, v);
+#else
+	(void)fast;
 #endif
 	if (len < 0)
 		len = snprintf(buf, n, "%.*g", precision, v);
@@ -690,6 +713,12 @@ csvio_format_number(char *buf, size_t n, double v, int precision)
 	if (len == 2 && buf[0] == '-' && buf[1] == '0')
 		len = snprintf(buf, n, "0");
 	return len;
+}
+
+int
+csvio_format_number(char *buf, size_t n, double v, int precision)
+{
+	return format_number(buf, n, v, precision, wide_long_double());
 }
 
 int
@@ -706,7 +735,7 @@ csvout_num(struct csvout *out, double v)
 		out->err_errno = 0;
 		return -1;
 	}
-	len = csvio_format_number(tmp, sizeof(tmp), v, out->precision);
+	len = format_number(tmp, sizeof(tmp), v, out->precision, out->fast);
 	return put(out, tmp, (size_t)len);
 }
 

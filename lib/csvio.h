@@ -89,6 +89,7 @@ struct csvout {
 	int precision;          /* significant digits, 1..17 */
 	int ncols;              /* from the header */
 	int col;                /* fields written in the current row */
+	int fast;               /* the exact long-double formatter works here */
 	int failed;             /* a write failed: errno in err_errno */
 	int err_errno;
 	size_t len;             /* bytes buffered */
