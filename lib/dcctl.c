@@ -196,9 +196,9 @@ sensor_near(const struct dcctl *c, const struct dcctl_input *in)
 void
 dcctl_start(struct dcctl *c, const struct dcctl_input *in, double fa_now_N)
 {
-	int i;
+	int i, warm = c->tracking;
 
-	if (!c->tracking) {
+	if (!warm) {
 		/* No filtered estimate yet: start at the measurement. */
 		c->gap_hat_m = in->gap_meas_m;  /* sensor_near reads it */
 		c->gap_near = sensor_near(c, in);
@@ -216,9 +216,19 @@ dcctl_start(struct dcctl *c, const struct dcctl_input *in, double fa_now_N)
 	for (i = 0; i < 3; i++)
 		c->theta_rate_N_per_s[i] = 0;
 	c->ref_jerk_prev_mps3 = in->gap_ref_jerk_mps3;
-	c->leader_acc_f_mps2 = in->leader_a_mps2;
-	c->leader_jerk_f_mps3 = isfinite(in->leader_jerk_mps3) ?
-	    in->leader_jerk_mps3 : 0;
+	/*
+	 * The leader filter likewise: dcctl_track kept it running, so its
+	 * state is the filtered acceleration.  Restarting it at the raw
+	 * sample put the car body's vibration of that instant (0.05 m/s^2 in
+	 * the 2D model) into e'' with the gain tau*m*(c1 + k), 218 kN per
+	 * m/s^2: the follower pulled +9 kN towards the leader right after
+	 * the decoupling release instead of falling back.
+	 */
+	if (!warm) {
+		c->leader_acc_f_mps2 = in->leader_a_mps2;
+		c->leader_jerk_f_mps3 = isfinite(in->leader_jerk_mps3) ?
+		    in->leader_jerk_mps3 : 0;
+	}
 	c->started = 1;
 	c->fresh = 1;
 }

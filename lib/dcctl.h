@@ -196,8 +196,10 @@ void dcctl_init(struct dcctl *c, const struct dcctl_params *p);
 
 /*
  * The controller takes over from the current state: the gap filter starts
- * at the measured gap (or keeps its estimate when dcctl_track ran until
- * now), the speed observer at the own speed, the lag model at FA_NOW_N
+ * at the measured gap and the leader filter at the received acceleration
+ * (or both keep their estimates when dcctl_track ran until now: a raw
+ * sample of a vibrating car body's acceleration would be a bump of
+ * tau*m*(c1 + k) per m/s^2), the speed observer at the own speed, the lag model at FA_NOW_N
  * (the T/B force being applied now, e.g. the leader's copied command at
  * the decoupling release), so the first command continues it: the bump
  * is tau*m*((c1 + k)*e'' + (c0 + k*c1)*e' + k*c0*e) with the errors at

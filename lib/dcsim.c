@@ -11,6 +11,41 @@
 #include "track.h"
 #include "train.h"
 
+/*
+ * The mass-averaged body speed and acceleration of train WHICH (0 leader,
+ * 1 follower): the motion of the train as the controller's Eq 1 sees it.
+ * The first / last car's own motion carries the car-body surge vibration
+ * the track irregularity drives (in the 2D model +-0.01 m/s and 0.06 m/s^2
+ * std at the joint): as the follower's speed it entered e' with the gain
+ * tau*m*(c0 + k*c1) = 174 kN per m/s (+-2 kN of T/B at the vibration's
+ * frequency) and the speed observer's adaptation; as the leader's
+ * acceleration, the feedforward.  Needs the derivative current (sim_observe
+ * with FULL, as sim_control calls it).  Returns 0, or -1 (no sim yet).
+ */
+static int
+train_motion(const struct sim *s, int which, double *v_mps, double *a_mps2)
+{
+	const struct train *tr;
+	int i, i0, i1;
+	double m = 0, mv = 0, ma = 0;
+
+	if (s == NULL || s->train.ntrains != 2)
+		return -1;
+	tr = &s->train;
+	i0 = which ? tr->split : 0;
+	i1 = which ? tr->n : tr->split;
+	for (i = i0; i < i1; i++) {
+		m += tr->m_car[i];
+		mv += tr->m_car[i] * train_car_v(tr, s->y, i);
+		ma += tr->m_car[i] * train_car_acc(tr, s->dydt, i);
+	}
+	if (!(m > 0) || !isfinite(mv) || !isfinite(ma))
+		return -1;
+	*v_mps = mv / m;
+	*a_mps2 = ma / m;
+	return 0;
+}
+
 static const char *const ref_cols[5] = {
 	"t_s", "gap_m", "gap_rate_mps", "gap_acc_mps2", "gap_jerk_mps3",
 };
@@ -196,7 +231,7 @@ dcsim_follower_command(void *ctx, const struct sim_observation *o)
 	struct dcsim *d = ctx;
 	struct comms_msg msg;
 	struct dcctl_input in;
-	double xl, vl, al, applied;
+	double xl, vl, al, applied, vf, af;
 
 	/* 1. The leader's message, stamped now.  Before the first one has
 	 * arrived (t < the first delay) the follower uses one sent just
@@ -204,10 +239,13 @@ dcsim_follower_command(void *ctx, const struct sim_observation *o)
 	memset(&msg, 0, sizeof(msg));
 	msg.t_sent_s = o->t_s;
 	msg.x_m = o->leader_rear_x_m;
-	/* The leader reports the motion of its rear end (the joint). */
+	/* The position is the rear end's (the joint); without a sim (no
+	 * step yet) the speed and acceleration are the last car's too. */
 	msg.v_mps = o->leader_rear_v_mps;
 	msg.a_mps2 = isfinite(o->leader_rear_acc_mps2) ? o->leader_rear_acc_mps2 : 0.0;
 	msg.tb_N = o->leader_command_N;
+	/* The train's motion rather than the last car's (train_motion). */
+	(void)train_motion(d->sim, 0, &msg.v_mps, &msg.a_mps2);
 	if (!d->comms.have_latest && d->comms.n_sent == 0) {
 		struct comms_msg pre = msg;
 
@@ -246,8 +284,12 @@ dcsim_follower_command(void *ctx, const struct sim_observation *o)
 	in.leader_v_mps = vl;
 	in.leader_a_mps2 = al;
 	in.leader_jerk_mps3 = NAN;      /* not transmitted */
-	in.v_mps = o->follower_v_mps;
-	in.a_mps2 = isfinite(o->follower_acc_mps2) ? o->follower_acc_mps2 : 0.0;
+	if (train_motion(d->sim, 1, &vf, &af) != 0) {
+		vf = o->follower_v_mps;
+		af = isfinite(o->follower_acc_mps2) ? o->follower_acc_mps2 : 0.0;
+	}
+	in.v_mps = vf;
+	in.a_mps2 = af;
 	in.tb_force_N = NAN;
 	in.grade_permille = 0;
 	if (d->track != NULL) {
@@ -290,6 +332,7 @@ dcsim_after_step(void *ctx, struct sim *s, const struct sim_observation *o)
 	struct dcsim *d = ctx;
 	int ev;
 
+	d->sim = s;
 	if (d->failed)
 		return 1;
 	ev = coupling_update(&d->cpl, o->t_s, o->gap_m, o->end_coupler_force_N);

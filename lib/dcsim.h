@@ -6,13 +6,17 @@
  * joined through the sim's two hooks.  MODEL.md sections 6-8.
  *
  * Every control period (dcsim_follower_command):
- *  1. the leader sends its state (rear coupler face position, speed,
- *     acceleration, T/B command) stamped with the time;
+ *  1. the leader sends its state (rear coupler face position; the
+ *     train's speed and acceleration, mass-averaged over its cars; T/B
+ *     command) stamped with the time;
  *  2. the follower takes the freshest message that has arrived and
  *     brings it to the present with Eq 8;
  *  3. the measured gap = leader's position so estimated - own front face
  *     position + the localisation error (GNSS/IMU above 1 m, the
  *     inter-train sensor below);
+ *     the follower's own speed and acceleration are likewise its
+ *     train's mass averages (the controller's plant is the whole train:
+ *     the end cars' surge vibration is no part of it);
  *  4. while the end couplers are latched the follower applies the
  *     leader's command (copied from the latest message); otherwise the
  *     controller tracks reference(t) + rg.
@@ -90,6 +94,10 @@ struct dcsim {
 	int have_prev;
 	const struct track *track;      /* for the grade (may be NULL) */
 	double follower_half_length_m;  /* front face to the train's middle */
+	/* The sim, as dcsim_after_step last saw it: the trains' mass-averaged
+	 * speeds and accelerations are read from it (NULL before the first
+	 * step: the observation's car values are used then). */
+	const struct sim *sim;
 	int failed;                     /* the reference ran out */
 	char err[256];
 };

@@ -351,3 +351,30 @@ below() {
 	run -0 "$DC" envelope 0
 	assert_close "$(kv u_min_N)" 0 0 1e-9
 }
+
+# --- the decoupling handover in the full (2D) model ---
+
+@test "dcsim: at the decoupling release the follower falls back, it does not pull towards the leader" {
+	[ -x "$BIN/trainsim" ] && [ -x "$BIN/gapref" ] || skip "bin/trainsim, bin/gapref not built"
+	# The reproduction of the handover bump: secondary longitudinal
+	# elements at 0.6 m, track irregularity on, RG@DI = 4 mm.  dcctl_start
+	# used to restart the leader filter at the raw, vibrating car-body
+	# acceleration of that instant (0.053 m/s^2 against a filtered 0.000):
+	# the follower's T/B went from 6.4 kN to 13.7 kN within 0.5 s and the
+	# trains ran into each other (6.8 kN).  Measured now: 6.4 kN down to
+	# 5.6 kN, two touches of at most 1 kN.
+	"$BIN/gapref" --shape exp --process decouple --d0 34 --tm 25 \
+	    >"$BATS_TEST_TMPDIR/ref.csv" 2>/dev/null
+	"$BIN/trainsim" --set trailer.secondary_long_height_m=0.6 \
+	    --set motor.secondary_long_height_m=0.6 --rg 0.004 \
+	    "$BATS_TEST_TMPDIR/ref.csv" >"$BATS_TEST_TMPDIR/run.csv" 2>/dev/null
+	# The largest follower T/B within 0.5 s of the release, less the one
+	# at the release.
+	run -0 awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+	    $c["coupled"] == 0 && t0 == "" { t0 = $c["t_s"]; f0 = $c["follower_tb_N"]; m = f0 }
+	    t0 != "" && $c["t_s"] <= t0 + 0.5 && $c["follower_tb_N"] > m { m = $c["follower_tb_N"] }
+	    END { printf "%.0f\n", m - f0 }' "$BATS_TEST_TMPDIR/run.csv"
+	below "$output" 300
+	run -0 "$BIN/metrics" "$BATS_TEST_TMPDIR/run.csv"
+	below "$(echo "$output" | col max_impact_force_N)" 3000
+}
