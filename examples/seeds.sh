@@ -4,6 +4,7 @@
 # values for N seeds, one metrics row per run, then how many runs touched
 # again (impacts > 0) at each RG@DI.
 # Usage: sh examples/seeds.sh [SHAPE [N [RG1_MM RG2_MM]]]   (default exp 20 0 2)
+#        extra trainsim options in $TRAINSIM_OPTS
 set -eu
 top=$(cd "$(dirname "$0")/.." && pwd)
 PATH="${DYNCOUPLE_BIN:-$top/bin}:$PATH"
@@ -20,7 +21,8 @@ seed=1
 while [ "$seed" -le "$n" ]; do
 	for mm in $rga $rgb; do
 		rg=$(awk -v m="$mm" 'BEGIN { printf "%.6f", m / 1000 }')
-		trainsim --track "$top/data/track-synthetic.csv" --seed "$seed" --rg "$rg" \
+		# shellcheck disable=SC2086
+		trainsim --track "$top/data/track-synthetic.csv" --seed "$seed" --rg "$rg" ${TRAINSIM_OPTS:-} \
 		    "$tmp/ref.csv" 2>/dev/null |
 		    metrics --label seed="$seed" --label rg_mm="$mm" | tail -n 1
 	done
