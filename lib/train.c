@@ -871,6 +871,44 @@ train_wheelset_normal(const struct train *tr, const double *y, int w)
 
 #define CHECK(cond, ...) do { if (!(cond)) { snprintf(err, errlen, __VA_ARGS__); return -1; } } while (0)
 
+/*
+ * Names state entry J of the 2D layout (train.h) as "car C: QUANTITY",
+ * for messages.
+ */
+static void
+state_entry_name(const struct train *tr, size_t j, char *buf, size_t len)
+{
+	static const char *const pos[] = { "body x_m", "body z_m", "body pitch_rad" };
+	static const char *const fpos[] = { "frame x_m", "frame z_m", "frame pitch_rad" };
+	static const char *const wpos[] = { "wheelset x_m", "wheelset z_m" };
+	size_t n = (size_t)tr->n, k = j, vel = 0;
+
+	if (j >= tr->o_fa) {
+		snprintf(buf, len, "train %zu: applied T/B force_N", j - tr->o_fa + 1);
+		return;
+	}
+	if (j >= tr->o_om) {
+		k = j - tr->o_om;
+		snprintf(buf, len, "car %zu: wheelset %zu spin_radps", k / 4 + 1, k % 4 + 1);
+		return;
+	}
+	if (j >= tr->o_v) {
+		k = j - tr->o_v;
+		vel = 1;
+	}
+	if (k < 3 * n)
+		snprintf(buf, len, "car %zu: %s%s", k % n + 1, pos[k / n], vel ? " rate" : "");
+	else if (k < 9 * n) {
+		k -= 3 * n;
+		snprintf(buf, len, "car %zu: %s %s%s", (k % (2 * n)) / 2 + 1,
+		    k % 2 ? "rear" : "front", fpos[k / (2 * n)], vel ? " rate" : "");
+	} else {
+		k -= 9 * n;
+		snprintf(buf, len, "car %zu: wheelset %zu %s%s", (k % (4 * n)) / 4 + 1,
+		    k % 4 + 1, wpos[k / (4 * n) < 2 ? k / (4 * n) : 1], vel ? " rate" : "");
+	}
+}
+
 int
 train_check(const struct train *tr, const double *y, char *err, size_t errlen)
 {
@@ -886,8 +924,13 @@ train_check(const struct train *tr, const double *y, char *err, size_t errlen)
 		if (tr->model == TRAIN_MODEL_LUMPED)
 			CHECK(0, "car %d: state not finite (the time step is too large "
 			    "or the state diverged)", (int)(j % (size_t)n) + 1);
-		CHECK(0, "state entry %zu not finite (the time step is too large "
-		    "or the state diverged)", j);
+		{
+			char what[96];
+
+			state_entry_name(tr, j, what, sizeof what);
+			CHECK(0, "%s not finite (the time step is too large "
+			    "or the state diverged)", what);
+		}
 	}
 	for (i = 0; i < n; i++) {
 		double x = train_car_x(tr, y, i), v = train_car_v(tr, y, i);
