@@ -55,7 +55,7 @@ $(LIB_A): $(LIB_OBJ)
 	rm -f $@
 	ar rcs $@ $(LIB_OBJ)
 
-$(BIN)/%: cmd/%.c $(LIB_A) $(wildcard lib/*.h)
+$(BIN)/%: cmd/%.c $(LIB_A) $(wildcard lib/*.h) $(wildcard cmd/*.h)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -o $@ $< $(LIB_A) $(SANFLAGS) $(LDLIBS)
 

@@ -13,6 +13,7 @@
 #include "csvio.h"
 #include "gapref.h"
 #include "opt.h"
+#include "cli.h"
 
 #define USAGE \
 	"usage: gapref --shape tanh|exp --process couple|decouple [--d0 m|-]\n" \
@@ -50,44 +51,7 @@ static const char *const columns[] = {
 	"t_s", "gap_m", "gap_rate_mps", "gap_acc_mps2", "gap_jerk_mps3",
 };
 
-/* Set by SIGINT/SIGTERM; the row loop stops at the next row boundary. */
-static volatile sig_atomic_t stop_signal;
 
-static void
-on_stop_signal(int sig)
-{
-	stop_signal = sig;
-}
-
-/*
- * Catches SIGINT and SIGTERM (unless ignored, as under nohup) so that an
- * interrupted run ends after a whole row; a second signal kills.
- */
-static void
-catch_stop_signals(void)
-{
-	static const int sigs[] = { SIGINT, SIGTERM };
-	struct sigaction sa, old;
-	size_t i;
-
-	memset(&sa, 0, sizeof(sa));
-	sa.sa_handler = on_stop_signal;
-	sa.sa_flags = SA_RESTART | SA_RESETHAND;
-	sigemptyset(&sa.sa_mask);
-	for (i = 0; i < sizeof(sigs) / sizeof(sigs[0]); i++)
-		if (sigaction(sigs[i], NULL, &old) == 0 &&
-		    old.sa_handler != SIG_IGN)
-			sigaction(sigs[i], &sa, NULL);
-}
-
-/* Ends a --help or --version run: exit 0, or 1 when stdout failed. */
-static _Noreturn void
-exit_after_stdout(void)
-{
-	if (fflush(stdout) != 0 || ferror(stdout))
-		err(1, "write error");
-	exit(0);
-}
 
 static void
 usage(void)

@@ -15,6 +15,7 @@
 #include "jerk.h"
 #include "metrics.h"
 #include "opt.h"
+#include "cli.h"
 
 #define USAGE \
 	"usage: metrics [--label key=value ...] [--jerk-cutoff hz] [--precision n]\n" \
@@ -53,14 +54,6 @@ struct labels {
 	char buf[MAX_LABELS][LABEL_LEN];
 };
 
-/* Ends a --help or --version run: exit 0, or 1 when stdout failed. */
-static _Noreturn void
-exit_after_stdout(void)
-{
-	if (fflush(stdout) != 0 || ferror(stdout))
-		err(1, "write error");
-	exit(0);
-}
 
 static void
 usage(void)

@@ -21,6 +21,7 @@
 #include "sim.h"
 #include "track.h"
 #include "train.h"
+#include "cli.h"
 
 #define MAX_VEHICLE_FILES 16
 
@@ -137,35 +138,6 @@ write_header(struct csvout *out, const struct train *tr, int full)
 /* sample()'s status when a SIGINT/SIGTERM asked to stop. */
 #define SAMPLE_STOPPED 3
 
-/* Set by SIGINT/SIGTERM; sample() stops the run at the next row. */
-static volatile sig_atomic_t stop_signal;
-
-static void
-on_stop_signal(int sig)
-{
-	stop_signal = sig;
-}
-
-/*
- * Catches SIGINT and SIGTERM (unless ignored, as under nohup) so that an
- * interrupted run ends after a whole row; a second signal kills.
- */
-static void
-catch_stop_signals(void)
-{
-	static const int sigs[] = { SIGINT, SIGTERM };
-	struct sigaction sa, old;
-	size_t i;
-
-	memset(&sa, 0, sizeof(sa));
-	sa.sa_handler = on_stop_signal;
-	sa.sa_flags = SA_RESTART | SA_RESETHAND;
-	sigemptyset(&sa.sa_mask);
-	for (i = 0; i < sizeof(sigs) / sizeof(sigs[0]); i++)
-		if (sigaction(sigs[i], NULL, &old) == 0 &&
-		    old.sa_handler != SIG_IGN)
-			sigaction(sigs[i], &sa, NULL);
-}
 
 static int
 sample(void *ctx, struct sim *s)
@@ -518,10 +490,10 @@ main(int argc, char *argv[])
 			break;
 		case O_HELP:
 			usage(stdout);
-			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
+			exit_after_stdout();
 		case O_VERSION:
 			printf("trainsim %s\n", DYNCOUPLE_VERSION);
-			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
+			exit_after_stdout();
 		default:
 			usage(stderr);
 			return 2;

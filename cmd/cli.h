@@ -1,0 +1,57 @@
+/*
+ * cli.h: the few things every command does alike, included once by each
+ * cmd/<tool>.c (header-only, so that each tool stays one file plus lib/).
+ *
+ * Interruption: SIGINT and SIGTERM (unless ignored, as under nohup) only
+ * set stop_signal; the command's row loop checks it at a row boundary,
+ * flushes the whole rows and exits 128 + the signal with a message, so
+ * an interrupted run never leaves half a row.  A second signal kills.
+ *
+ * --help and --version end through exit_after_stdout, so a failed write
+ * (a full disk) exits 1 with a message instead of 0.
+ */
+#ifndef CLI_H
+#define CLI_H
+
+#include <err.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Set by SIGINT/SIGTERM; the row loop stops at the next row boundary. */
+static volatile sig_atomic_t stop_signal __attribute__((unused));
+
+static inline void
+on_stop_signal(int sig)
+{
+	stop_signal = sig;
+}
+
+static inline void
+catch_stop_signals(void)
+{
+	static const int sigs[] = { SIGINT, SIGTERM };
+	struct sigaction sa, old;
+	size_t i;
+
+	memset(&sa, 0, sizeof(sa));
+	sa.sa_handler = on_stop_signal;
+	sa.sa_flags = SA_RESTART | SA_RESETHAND;
+	sigemptyset(&sa.sa_mask);
+	for (i = 0; i < sizeof(sigs) / sizeof(sigs[0]); i++)
+		if (sigaction(sigs[i], NULL, &old) == 0 &&
+		    old.sa_handler != SIG_IGN)
+			sigaction(sigs[i], &sa, NULL);
+}
+
+/* Ends a --help or --version run: exit 0, or 1 when stdout failed. */
+_Noreturn static inline void
+exit_after_stdout(void)
+{
+	if (fflush(stdout) != 0 || ferror(stdout))
+		err(1, "write error");
+	exit(0);
+}
+
+#endif
