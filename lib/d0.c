@@ -38,16 +38,24 @@ d0_check_param(enum d0_param which, double v)
 		return "not finite";
 	switch (which) {
 	case D0_SPEED_KMH:
+		/* Beyond any railway: Eqs 2-4 lose all meaning (and digits). */
+		if (v > 1000.0)
+			return "must be at most 1000 (km/h)";
+		return v > 0.0 ? NULL : "must be greater than 0";
 	case D0_AT:
 	case D0_AB:
 	case D0_WS:
 	case D0_ROUND:
+		if (v > 1e6)
+			return "must be at most 1e6";
 		return v > 0.0 ? NULL : "must be greater than 0";
 	case D0_TD:
 	case D0_TR:
 	case D0_ES:
 	case D0_ED:
 	case D0_DS:
+		if (v > 1e6)
+			return "must be at most 1e6";
 		return v >= 0.0 ? NULL : "must be at least 0";
 	case D0_NPARAMS:
 		break;

@@ -500,14 +500,18 @@ mk() { printf "$2" >"$T/$1"; }
 	(( status < 128 ))
 }
 
-@test "bad number: parameters so large that d0 overflows name the row or the options" {
+@test "bad number: parameters so large that d0 would overflow name the row or the options" {
 	# Found by fuzz/d0calc_fuzz.c: the message was only "refusing to write
-	# a non-finite value (inf) in field 14".
+	# a non-finite value (inf) in field 14".  Now every parameter has an
+	# upper bound (speed 1000 km/h, the rest 1e6) under which Eqs 2-4 stay
+	# finite, and the bound is what the message names.
 	run -2 "$BIN/d0calc" --ws 1e308
-	assert_line --index 0 'd0calc: the result overflows: parameters too large'
+	assert_line --index 0 "d0calc: --ws: must be at most 1e6: '1e308'"
+	run -2 "$BIN/d0calc" --speed-kmh 1e308
+	assert_line --index 0 "d0calc: --speed-kmh: must be at most 1000 (km/h): '1e308'"
 	mk a.csv 'ws\n1.3\n1e308\n'
 	run -1 "$BIN/d0calc" "$T/a.csv"
-	assert_line 'd0calc: '"$T"'/a.csv:3: the result overflows (parameters too large)'
+	assert_line --index 0 --partial 'd0calc: '"$T"'/a.csv:3: ws: must be at most 1e6'
 	refute_output --regexp '(nan|inf)'
 }
 
