@@ -78,6 +78,9 @@ write_or_die(struct csvout *out, int status)
  * The starting gap from the first data row of a d0calc stream on
  * standard input: its d0_rounded_m column, else its d0_m column.
  */
+/* A starting gap beyond 100 km is no coupling reference (and overflows). */
+#define D0_MAX_M 1e5
+
 static double
 read_d0(void)
 {
@@ -104,6 +107,10 @@ read_d0(void)
 		errx(1, "%s", csvin_error(in));
 	if (!(d0 > 0.0)) {
 		csvin_fail(in, col, "must be greater than 0");
+		errx(1, "%s", csvin_error(in));
+	}
+	if (d0 > D0_MAX_M) {
+		csvin_fail(in, col, "must be at most 100000 (m)");
 		errx(1, "%s", csvin_error(in));
 	}
 	csvin_close(in);
@@ -177,8 +184,14 @@ parse_args(int argc, char *argv[], struct args *a)
 			a->process_arg = optarg;
 			break;
 		case OPT_D0:
-			if (strcmp(optarg, "-") != 0)
+			if (strcmp(optarg, "-") != 0) {
 				parse_double("--d0", optarg, 0.0, 1, &a->d0);
+				if (a->d0 > D0_MAX_M) {
+					snprintf(msg, sizeof(msg), "--d0: must be at "
+					    "most 100000 (m): '%s'", optarg);
+					bad_option(msg);
+				}
+			}
 			a->d0_arg = optarg;
 			break;
 		case OPT_HR:

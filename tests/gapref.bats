@@ -336,6 +336,8 @@ PY
 	run -2 "$BIN/gapref" --shape tanh --process couple --precision 18
 	assert_output --partial "gapref: --precision: must be in [1, 17]: '18'"
 	run -2 "$BIN/gapref" --shape tanh --process couple --d0 1e308 --hr 10
+	assert_output --partial "gapref: --d0: must be at most 100000 (m): '1e308'"
+	run -2 "$BIN/gapref" --shape tanh --process couple --d0 1e5 --hr 1e200
 	assert_output --partial "gapref: the reference overflows: parameters too large"
 	run -2 "$BIN/gapref" --shape exp --process couple --amax 1e308
 	assert_output --partial "gapref: exp: the derived value is out of range"
