@@ -358,7 +358,8 @@ main(int argc, char *argv[])
 	dcsim_params_default(&dp);
 
 #define OPTFAIL(x) do { if ((x) < 0) { warnx("%s", msg); usage(stderr); return 2; } } while (0)
-	while ((ch = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
+	opterr = 0;
+	while ((ch = getopt_long(argc, argv, ":", longopts, NULL)) != -1) {
 		switch (ch) {
 		case O_MODEL:
 			OPTFAIL(opt_choice("--model", optarg, models, &model, msg, sizeof msg));
@@ -494,7 +495,12 @@ main(int argc, char *argv[])
 		case O_VERSION:
 			printf("trainsim %s\n", DYNCOUPLE_VERSION);
 			exit_after_stdout();
+		case ':':
+			warnx("%s: missing value", argv[optind - 1]);
+			usage(stderr);
+			return 2;
 		default:
+			warnx("%s: unknown option", argv[optind - 1]);
 			usage(stderr);
 			return 2;
 		}

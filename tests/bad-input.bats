@@ -530,3 +530,10 @@ mk() { printf "$2" >"$T/$1"; }
 	run -2 "$BIN/trainsim" --model lumped "$T/r3.csv" "$T/r5.csv"
 	assert_line --index 0 "trainsim: unexpected operand: '$T/r5.csv'"
 }
+
+@test "bad option trainsim: unknown option and missing value name the option, not the path" {
+	run -2 "$BIN/trainsim" --bogus
+	assert_line --index 0 "trainsim: --bogus: unknown option"
+	run -2 "$BIN/trainsim" --rg
+	assert_line --index 0 "trainsim: --rg: missing value"
+}
