@@ -164,6 +164,7 @@ dcsim_params_default(struct dcsim_params *p)
 	p->process = COUPLING_COUPLE;
 	p->rg_m = -0.005;
 	p->t_command_s = 30.0;
+	p->release_pole_per_s = 5.0;
 	p->seed = 1;
 	p->disturbances = 1;
 	comms_params_default(&p->comms);
@@ -336,8 +337,17 @@ dcsim_after_step(void *ctx, struct sim *s, const struct sim_observation *o)
 	if (d->failed)
 		return 1;
 	ev = coupling_update(&d->cpl, o->t_s, o->gap_m, o->end_coupler_force_N);
-	if (ev & COUPLING_EV_RELEASE)
+	if (ev & COUPLING_EV_RELEASE) {
 		d->restart_ctl = 1;
+		if (d->p.release_pole_per_s > 0) {
+			double pr = d->p.release_pole_per_s;
+
+			/* (p + k)(p^2 + c1 p + c0) = (p + pr)^3 */
+			d->ctl.p.k_per_s = pr;
+			d->ctl.p.c1_per_s = 2 * pr;
+			d->ctl.p.c0_per_s2 = pr * pr;
+		}
+	}
 	if (coupling_mode(&d->cpl) != o->end_mode)
 		sim_set_end_coupler_mode(s, coupling_mode(&d->cpl));
 	return 0;

@@ -71,6 +71,12 @@ struct dcsim_params {
 	double t_command_s;             /* decoupling command time */
 	unsigned long long seed;
 	int disturbances;               /* 0: no delay, no sensor error */
+	/*
+	 * Gain schedule after a decoupling release: the tracking law's
+	 * triple pole (1/s) from the release on, so that the follower pulls
+	 * clear within the end cars' vibration; 0 keeps the gains of ctl.
+	 */
+	double release_pole_per_s;
 	struct comms_params comms;
 	struct sensors_params sensors;
 	struct dcctl_params ctl;
@@ -102,7 +108,8 @@ struct dcsim {
 	char err[256];
 };
 
-/* Defaults: couple, rg -5 mm, command at 30 s, seed 1, disturbances on. */
+/* Defaults: couple, rg -5 mm, command at 30 s, release pole 5 1/s, seed 1,
+ * disturbances on. */
 void dcsim_params_default(struct dcsim_params *p);
 
 /* Returns 0, or -1 with a message (bad parameters, allocation). */

@@ -88,12 +88,13 @@ contact_row() {
 	[ -n "$(echo "$output" | col decoupling_time_s)" ]
 }
 
-@test "dynamic: low traction rod and a fast loop: RG@DI 4 mm pulls clear, 0 mm touches again" {
-	# doc/validation.md: with the traction rods at 0.6 m and the tracking
-	# poles at -5 1/s, the exponential decoupling touches the leader again
-	# at RG@DI = 0 (article Table 4: an impact) and not at 4 mm (20 seeds:
-	# 20 of 20 at 0 mm, 1 of 20 at 4 mm; seed 1 is one of the 19).
-	o="--track $TOP/data/track-synthetic.csv --vehicle $TOP/data/vehicle-low-traction-rod.csv --ctl-pole 5"
+@test "dynamic: low traction rod: RG@DI 4 mm pulls clear, 0 mm touches again" {
+	# doc/validation.md: with the traction rods at 0.6 m and the default
+	# gain schedule (tracking poles at -5 1/s from the release on), the
+	# exponential decoupling touches the leader again at RG@DI = 0 (article
+	# Table 4: an impact) and not at 4 mm (20 seeds: 20 of 20 at 0 mm,
+	# 1 of 20 at 4 mm; seed 1 is one of the 19).
+	o="--track $TOP/data/track-synthetic.csv --vehicle $TOP/data/vehicle-low-traction-rod.csv"
 	run -0 sh -c '"$1" $2 --rg 0.004 "$3" | "$4"' _ "$BIN/trainsim" "$o" "$D/exp-d.csv" "$BIN/metrics"
 	assert_equal "$(echo "$output" | col impacts)" 0
 	run -0 sh -c '"$1" $2 --rg 0 "$3" | "$4"' _ "$BIN/trainsim" "$o" "$D/exp-d.csv" "$BIN/metrics"
