@@ -8,7 +8,8 @@
  * an interrupted run never leaves half a row.  A second signal kills.
  *
  * --help and --version end through exit_after_stdout, so a failed write
- * (a full disk) exits 1 with a message instead of 0.
+ * (a full disk) exits 1 with a message instead of 0; a failed CSV write
+ * ends through write_or_die.
  */
 #ifndef CLI_H
 #define CLI_H
@@ -18,6 +19,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "csvio.h"
 
 /* Set by SIGINT/SIGTERM; the row loop stops at the next row boundary. */
 static volatile sig_atomic_t stop_signal __attribute__((unused));
@@ -52,6 +55,14 @@ exit_after_stdout(void)
 	if (fflush(stdout) != 0 || ferror(stdout))
 		err(1, "write error");
 	exit(0);
+}
+
+/* A failed csvout call (STATUS != 0) ends the run: exit 1 with its reason. */
+static inline void
+write_or_die(struct csvout *out, int status)
+{
+	if (status != 0)
+		errx(1, "%s", out->err[0] ? out->err : "write error");
 }
 
 #endif

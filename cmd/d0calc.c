@@ -50,13 +50,6 @@ bad_option(const char *msg)
 	usage();
 }
 
-static void
-write_or_die(struct csvout *out, int status)
-{
-	if (status != 0)
-		errx(1, "%s", out->err[0] ? out->err : "write error");
-}
-
 /*
  * Writes the row of P; returns -1 (nothing written) when a result is not
  * finite (parameters so large that Eqs 2-4 overflow), for the caller to

@@ -67,13 +67,6 @@ bad_option(const char *msg)
 	usage();
 }
 
-static void
-write_or_die(struct csvout *out, int status)
-{
-	if (status != 0)
-		errx(1, "%s", out->err[0] ? out->err : "write error");
-}
-
 /*
  * The starting gap from the first data row of a d0calc stream on
  * standard input: its d0_rounded_m column, else its d0_m column.

@@ -70,13 +70,6 @@ bad_option(const char *msg)
 }
 
 static void
-write_or_die(struct csvout *out, int status)
-{
-	if (status != 0)
-		errx(1, "%s", out->err[0] ? out->err : "write error");
-}
-
-static void
 die_in(struct csvin *in)
 {
 	errx(1, "%s", csvin_error(in));
