@@ -137,6 +137,9 @@ write_header(struct csvout *out, const struct train *tr, int full)
 	return rc;
 }
 
+/* The writer (its 64 KiB row buffer) and the output state of the run. */
+static struct out_ctx out_storage;
+
 /* sample()'s status when a SIGINT/SIGTERM asked to stop. */
 #define SAMPLE_STOPPED 3
 
@@ -556,13 +559,14 @@ main(int argc, char *argv[])
 	}
 	if (params_check(&p, msg, sizeof msg) < 0)
 		errx(1, "parameters: %s", msg);
-	if ((o = calloc(1, sizeof *o)) == NULL)
-		err(1, "out of memory");
+	/* Static, not allocated: reachable until exit on every error path
+	 * (LeakSanitizer counted the buffer lost on an interrupted run). */
+	o = &out_storage;
+	memset(o, 0, sizeof *o);
 	csvout_init(&o->out, STDOUT_FILENO, precision);
 	if (print) {
 		if (params_write(&p, &o->out) < 0 || csvout_flush(&o->out) < 0)
 			errx(1, "stdout: %s", o->out.err);
-		free(o);
 		return 0;
 	}
 
@@ -578,7 +582,6 @@ main(int argc, char *argv[])
 	if (two == 2 && dynamic_setup(&ref, &dp, &cfg, process, rg_given,
 	    duration_given, argc > 0 ? argv[0] : "-") < 0) {
 		consist_free(&base);
-		free(o);
 		return 1;
 	}
 	if (track_file ? track_read(&track, track_file, msg, sizeof msg) :
@@ -638,6 +641,5 @@ main(int argc, char *argv[])
 	sim_free(&s);
 	track_free(&track);
 	consist_free(&base);
-	free(o);
 	return 0;
 }
