@@ -559,6 +559,20 @@ main(int argc, char *argv[])
 	}
 	if (params_check(&p, msg, sizeof msg) < 0)
 		errx(1, "parameters: %s", msg);
+	/* A step that does not divide the control and output periods is a
+	 * usage error, told before anything runs. */
+	if (sim_whole_steps(p.control_period_s, cfg.dt_s) == 0) {
+		warnx("--dt: the control period %.17g s is not a whole multiple of "
+		    "the time step: '%.17g'", p.control_period_s, cfg.dt_s);
+		usage(stderr);
+		return 2;
+	}
+	if (sim_whole_steps(1.0 / cfg.rate_hz, cfg.dt_s) == 0) {
+		warnx("--rate: the output period 1/%.17g s is not a whole multiple "
+		    "of the time step %.17g s", cfg.rate_hz, cfg.dt_s);
+		usage(stderr);
+		return 2;
+	}
 	/* Static, not allocated: reachable until exit on every error path
 	 * (LeakSanitizer counted the buffer lost on an interrupted run). */
 	o = &out_storage;

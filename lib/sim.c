@@ -9,8 +9,8 @@
 #include "traction.h"
 
 /* Whole multiple K of DT in PERIOD, or 0 when PERIOD is not one. */
-static long
-whole_steps(double period, double dt)
+long
+sim_whole_steps(double period, double dt)
 {
 	double k = floor(period / dt + 0.5);
 
@@ -44,8 +44,8 @@ sim_init(struct sim *s, const struct model_params *p, const struct consist *cons
 	s->track = track;
 	if (params_check(p, err, errlen) < 0)
 		return -1;
-	s->steps_per_control = whole_steps(p->control_period_s, cfg->dt_s);
-	s->steps_per_sample = whole_steps(1.0 / cfg->rate_hz, cfg->dt_s);
+	s->steps_per_control = sim_whole_steps(p->control_period_s, cfg->dt_s);
+	s->steps_per_sample = sim_whole_steps(1.0 / cfg->rate_hz, cfg->dt_s);
 	if (s->steps_per_control == 0) {
 		snprintf(err, errlen, "the control period %.17g s is not a whole multiple "
 		    "of the time step %.17g s", p->control_period_s, cfg->dt_s);

@@ -100,6 +100,9 @@ int sim_init(struct sim *s, const struct model_params *p, const struct consist *
     const struct track *track, const struct sim_config *cfg, char *err, size_t errlen);
 void sim_free(struct sim *s);
 
+/* PERIOD / DT when it is a whole number of steps (to 1e-9), else 0. */
+long sim_whole_steps(double period, double dt);
+
 void sim_set_hooks(struct sim *s, const struct sim_hooks *h);
 
 /* End coupler mode (enum train_coupler_mode), effective from the next step. */

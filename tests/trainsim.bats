@@ -197,8 +197,10 @@ coast_check() {	# model grade_permille
 	run -1 --separate-stderr "$TS" --train coupled --duration 1 --dt 0.005
 	[[ "$stderr" =~ "t = "[0-9.]+" s: car "[0-9]+": ".*"(diverged)" ]]
 	! echo "$output" | grep -qi nan
-	run -1 "$TS" --train single --duration 1 --dt 0.003
-	assert_output --partial "not a whole multiple of the time step"
+	run -2 "$TS" --train single --duration 1 --dt 0.003
+	assert_output --partial "--dt: the control period 0.01 s is not a whole multiple of the time step"
+	run -2 "$TS" --train single --duration 1 --rate 300
+	assert_output --partial "--rate: the output period 1/300 s is not a whole multiple"
 }
 
 @test "trainsim: the examples run (examples/trainsim-*.sh)" {
