@@ -7,12 +7,6 @@ setup() {
 }
 
 # The --help text and the man page's SYNOPSIS, blanks squeezed.
-synopsis_of_help() { "$BIN/$1" --help | sed 's/^usage: //' | tr -s ' \t\n' '   ' | sed 's/^ //; s/ $//'; }
-synopsis_of_man() {
-	mandoc -Tascii "$TOP/man/$1.1" | command col -b |
-		sed -n '/^SYNOPSIS/,/^DESCRIPTION/p' | sed '1d;$d' |
-		tr -s ' \t\n' '   ' | sed 's/^ //; s/ $//'
-}
 
 @test "d0calc: defaults give the article's 33.13 m, rounded up to 34 m" {
 	run -0 "$BIN/d0calc"
@@ -166,8 +160,7 @@ synopsis_of_man() {
 }
 
 @test "d0calc: the man page's examples run" {
-	mandoc -Tascii "$TOP/man/d0calc.1" | command col -b | sed -n '/^EXAMPLES/,/^SEE ALSO/p' |
-		sed -n 's/^[[:space:]]*\$ //p' >"$BATS_TEST_TMPDIR/ex.sh"
+	man_examples d0calc >"$BATS_TEST_TMPDIR/ex.sh"
 	[ "$(wc -l <"$BATS_TEST_TMPDIR/ex.sh")" -ge 3 ]
 	run -0 env PATH="$BIN:$PATH" sh -e "$BATS_TEST_TMPDIR/ex.sh"
 	assert_output --partial "d0_rounded_m"

@@ -6,12 +6,6 @@ setup() {
 	load helper
 }
 
-synopsis_of_help() { "$BIN/$1" --help | sed 's/^usage: //' | tr -s ' \t\n' '   ' | sed 's/^ //; s/ $//'; }
-synopsis_of_man() {
-	mandoc -Tascii "$TOP/man/$1.1" | command col -b |
-		sed -n '/^SYNOPSIS/,/^DESCRIPTION/p' | sed '1d;$d' |
-		tr -s ' \t\n' '   ' | sed 's/^ //; s/ $//'
-}
 
 # check_closed_form SHAPE PROCESS D0 HR TM AMAX PRE POST FILE: every row of
 # FILE against an independent evaluation in Python/mpmath at 40 digits.
@@ -364,8 +358,7 @@ PY
 }
 
 @test "gapref: the man page's examples run" {
-	mandoc -Tascii "$TOP/man/gapref.1" | command col -b | sed -n '/^EXAMPLES/,/^SEE ALSO/p' |
-		sed -n 's/^[[:space:]]*\$ //p' >"$BATS_TEST_TMPDIR/ex.sh"
+	man_examples gapref >"$BATS_TEST_TMPDIR/ex.sh"
 	[ "$(wc -l <"$BATS_TEST_TMPDIR/ex.sh")" -ge 3 ]
 	run -0 env PATH="$BIN:$PATH" sh -e "$BATS_TEST_TMPDIR/ex.sh"
 	assert_output --partial "max_gap_rate_mps"

@@ -8,12 +8,6 @@ setup() {
 	load helper
 }
 
-synopsis_of_help() { "$BIN/$1" --help | sed 's/^usage: //' | tr -s ' \t\n' '   ' | sed 's/^ //; s/ $//'; }
-synopsis_of_man() {
-	mandoc -Tascii "$TOP/man/$1.1" | command col -b |
-		sed -n '/^SYNOPSIS/,/^DESCRIPTION/p' | sed '1d;$d' |
-		tr -s ' \t\n' '   ' | sed 's/^ //; s/ $//'
-}
 
 # A coupling run, 1 kHz, 0..70 s: the gap closes linearly and touches at
 # t = 50 s, when coupled becomes 1.  f1 accelerates as 0.3 cos(2 pi t)
@@ -262,8 +256,7 @@ sine_stream() {
 }
 
 @test "metrics: the man page's examples run" {
-	mandoc -Tascii "$TOP/man/metrics.1" | command col -b | sed -n '/^EXAMPLES/,/^SEE ALSO/p' |
-		sed -n 's/^[[:space:]]*\$ //p' >"$BATS_TEST_TMPDIR/ex.sh"
+	man_examples metrics >"$BATS_TEST_TMPDIR/ex.sh"
 	[ "$(wc -l <"$BATS_TEST_TMPDIR/ex.sh")" -ge 2 ]
 	run -0 env PATH="$BIN:$PATH" sh -e "$BATS_TEST_TMPDIR/ex.sh"
 	assert_output --partial "tanh,1.39"

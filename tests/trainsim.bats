@@ -12,17 +12,11 @@ setup() {
 	TS="$BIN/trainsim"
 }
 
-synopsis_of_help() { "$TS" --help | sed 's/^usage: //' | tr -s ' \t\n' '   ' | sed 's/^ //; s/ $//'; }
-synopsis_of_man() {
-	mandoc -Tascii "$TOP/man/trainsim.1" | command col -b |
-		sed -n '/^SYNOPSIS/,/^DESCRIPTION/p' | sed '1d;$d' |
-		tr -s ' \t\n' '   ' | sed 's/^ //; s/ $//'
-}
 
 @test "trainsim: --help is the man page's SYNOPSIS; --version" {
-	run -0 synopsis_of_help
+	run -0 synopsis_of_help trainsim
 	help="$output"
-	run -0 synopsis_of_man
+	run -0 synopsis_of_man trainsim
 	[ "$output" = "$help" ]
 	run -0 "$TS" --version
 	[[ "$output" == "trainsim "* ]]
