@@ -102,6 +102,24 @@ contact_row() {
 	[ "$n" -gt 0 ]
 }
 
+@test "dynamic: smooth track, exact inter-train sensor: RG@DI 0 mm touches again, 2 mm pulls clear" {
+	# Article Table 4 and s.3: RG@DI = 2 mm avoids the decoupling impact
+	# that 0 mm gives.  Our model reproduces that once the two disturbances
+	# that move the faces by more than 2 mm are off (doc/validation.md,
+	# examples/decoupling-causes.sh: 20 of 20 seeds touch at 0 mm, 0 of 20
+	# at 2 mm).  Exact counts for seeds 1 and 2; radio delays and the
+	# GNSS error stay on.
+	o="--track $TOP/data/track-synthetic.csv --no-irregularity --its-std 0"
+	for seed in 1 2; do
+		run -0 sh -c '"$1" $2 --seed "$3" --rg 0 "$4" | "$5"' _ "$BIN/trainsim" "$o" "$seed" "$D/exp-d.csv" "$BIN/metrics"
+		n=$(echo "$output" | col impacts)
+		[ "$n" -gt 0 ]
+		run -0 sh -c '"$1" $2 --seed "$3" --rg 0.002 "$4" | "$5"' _ "$BIN/trainsim" "$o" "$seed" "$D/exp-d.csv" "$BIN/metrics"
+		assert_equal "$(echo "$output" | col impacts)" 0
+		[ -n "$(echo "$output" | col decoupling_time_s)" ]
+	done
+}
+
 @test "dynamic: a reference without the needed columns is refused, naming the column" {
 	printf 't_s,gap_m\n0,34\n1,34\n' >"$D/bad.csv"
 	run -1 "$BIN/trainsim" "$D/bad.csv"
