@@ -37,8 +37,8 @@ usage(FILE *f)
 	    "                [--process couple|decouple] [--rg m] [--command-time s]\n"
 	    "                [--delay-mean s] [--delay-std s] [--gnss-std m]\n"
 	    "                [--gnss-corr s] [--its-std m] [--ctl-pole 1/s]\n"
-	    "                [--adapt-pole 1/s] [--release-pole 1/s] [--print-params]\n"
-	    "                [reference.csv | -]\n"
+	    "                [--adapt-pole 1/s] [--release-pole 1/s] [--release-span m]\n"
+	    "                [--release-blend s] [--print-params] [reference.csv | -]\n"
 	    "       trainsim --help | --version\n");
 }
 
@@ -46,7 +46,8 @@ enum {
 	O_MODEL = 256, O_TRAIN, O_CONSIST, O_CARS, O_VEHICLE, O_SET, O_TRACK, O_SPEED,
 	O_START, O_GAP, O_DURATION, O_DT, O_RATE, O_SEED, O_NONOISE, O_COAST, O_FULL,
 	O_PRECISION, O_PRINT, O_HELP, O_VERSION, O_PROCESS, O_RG, O_TCMD, O_DMEAN,
-	O_DSTD, O_GNSS, O_GNSSCORR, O_ITS, O_CTLPOLE, O_ADAPTPOLE, O_NOIRR, O_RELPOLE
+	O_DSTD, O_GNSS, O_GNSSCORR, O_ITS, O_CTLPOLE, O_ADAPTPOLE, O_NOIRR, O_RELPOLE,
+	O_RELSPAN, O_RELBLEND
 };
 
 static const struct option longopts[] = {
@@ -80,6 +81,8 @@ static const struct option longopts[] = {
 	{ "ctl-pole", required_argument, NULL, O_CTLPOLE },
 	{ "adapt-pole", required_argument, NULL, O_ADAPTPOLE },
 	{ "release-pole", required_argument, NULL, O_RELPOLE },
+	{ "release-span", required_argument, NULL, O_RELSPAN },
+	{ "release-blend", required_argument, NULL, O_RELBLEND },
 	{ "no-irregularity", no_argument, NULL, O_NOIRR },
 	{ "help", no_argument, NULL, O_HELP },
 	{ "version", no_argument, NULL, O_VERSION },
@@ -477,6 +480,15 @@ main(int argc, char *argv[])
 			/* 0: no gain schedule at the release. */
 			OPTFAIL(opt_double("--release-pole", optarg, 0.0, 100.0,
 			    &dp.release_pole_per_s, msg, sizeof msg));
+			break;
+		case O_RELSPAN:
+			/* 0: the release pole for the rest of the run. */
+			OPTFAIL(opt_double("--release-span", optarg, 0.0, 1000.0,
+			    &dp.release_span_m, msg, sizeof msg));
+			break;
+		case O_RELBLEND:
+			OPTFAIL(opt_double("--release-blend", optarg, 0.0, 1000.0,
+			    &dp.release_blend_s, msg, sizeof msg));
 			break;
 		case O_ADAPTPOLE:
 			/* Estimator double pole at -p: sum(adapt_gain) = p^2, l = 2p. */

@@ -36,6 +36,7 @@ for shape in tanh exp; do
 	done
 done
 if [ -n "$figdir" ]; then
+	mkdir -p "$figdir"
 	sh "$top/examples/plot-run.sh" "$figdir/figure9.png" \
 	    "Figure 9: tanh reference (dyncouple, assumed parameters)" \
 	    "$tmp/tanh-couple.csv" "coupling, RG@CI = -5 mm" \

@@ -15,6 +15,13 @@ if ! command -v "$gp" >/dev/null 2>&1; then
 	echo "plot-run.sh: $gp not found; install gnuplot-nox to draw $out" >&2
 	exit 0
 fi
+# gnuplot falls back to stdout (binary PNG on a terminal) when it cannot
+# open the output: refuse a missing directory first.
+outdir=$(dirname "$out")
+if [ ! -d "$outdir" ] || [ ! -w "$outdir" ]; then
+	echo "plot-run.sh: $outdir: no such writable directory for $out" >&2
+	exit 1
+fi
 ncol=1
 [ -n "$run2" ] && ncol=2
 "$gp" <<GP

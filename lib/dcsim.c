@@ -165,6 +165,8 @@ dcsim_params_default(struct dcsim_params *p)
 	p->rg_m = -0.005;
 	p->t_command_s = 30.0;
 	p->release_pole_per_s = 5.0;
+	p->release_span_m = 0.05;
+	p->release_blend_s = 2.0;
 	p->seed = 1;
 	p->disturbances = 1;
 	comms_params_default(&p->comms);
@@ -191,6 +193,14 @@ dcsim_init(struct dcsim *d, const struct dcsim_params *p, struct dcref *ref,
 		snprintf(err, errlen, "%s", why);
 		return -1;
 	}
+	if (!isfinite(p->release_pole_per_s) || p->release_pole_per_s < 0 ||
+	    !isfinite(p->release_span_m) || p->release_span_m > 1e5 ||
+	    !isfinite(p->release_blend_s) || p->release_blend_s < 0 ||
+	    p->release_blend_s > 1e4) {
+		snprintf(err, errlen, "release gain schedule: pole >= 0, span "
+		    "<= 100 km, blend in [0, 1e4] s");
+		return -1;
+	}
 	if (!isfinite(p->rg_m) || fabs(p->rg_m) > 0.1) {
 		snprintf(err, errlen, "rg %.17g m: beyond the 100 mm a DAC pair "
 		    "can deflect", p->rg_m);
@@ -208,6 +218,9 @@ dcsim_init(struct dcsim *d, const struct dcsim_params *p, struct dcref *ref,
 		return -1;
 	}
 	dcctl_init(&d->ctl, &d->p.ctl);
+	d->nominal_k = d->p.ctl.k_per_s;
+	d->nominal_c1 = d->p.ctl.c1_per_s;
+	d->nominal_c0 = d->p.ctl.c0_per_s2;
 	/* Coupling: the controller is in charge from the start. */
 	d->restart_ctl = p->process == COUPLING_COUPLE;
 	return 0;
@@ -224,6 +237,49 @@ int
 dcsim_coupled(const struct dcsim *d)
 {
 	return d->cpl.state == COUPLING_LATCHED;
+}
+
+/* The tracking law's gains for a triple pole at -POLE: (p + k)(p^2 + c1 p + c0). */
+static void
+set_gains(struct dcsim *d, double k, double c1, double c0)
+{
+	d->ctl.p.k_per_s = k;
+	d->ctl.p.c1_per_s = c1;
+	d->ctl.p.c0_per_s2 = c0;
+}
+
+/*
+ * The decoupling gain schedule (dcsim.h): fast from the release until the
+ * designed reference has opened release_span_m, then back to the nominal
+ * gains, each interpolated linearly over release_blend_s (the command
+ * moves by the gains' change times the small errors of that moment, not
+ * in one step).
+ */
+static void
+schedule_update(struct dcsim *d, double t_s)
+{
+	double w;
+
+	if (d->schedule != 1 && d->schedule != 2)
+		return;
+	if (d->schedule == 1) {
+		if (!(d->p.release_span_m > 0) || d->ref_now[0] < d->p.release_span_m)
+			return;
+		d->schedule = 2;
+		d->t_blend_s = t_s;
+	}
+	w = d->p.release_blend_s > 0 ? (t_s - d->t_blend_s) / d->p.release_blend_s : 1;
+	if (w >= 1) {
+		w = 1;
+		d->schedule = 3;
+	}
+	{
+		double pr = d->p.release_pole_per_s;
+
+		set_gains(d, pr + w * (d->nominal_k - pr),
+		    2 * pr + w * (d->nominal_c1 - 2 * pr),
+		    pr * pr + w * (d->nominal_c0 - pr * pr));
+	}
 }
 
 double
@@ -277,6 +333,7 @@ dcsim_follower_command(void *ctx, const struct sim_observation *o)
 		return o->follower_command_N;
 	}
 	d->gap_target_m = d->ref_now[0] + d->p.rg_m;
+	schedule_update(d, o->t_s);
 
 	memset(&in, 0, sizeof(in));
 	in.t_s = o->t_s;
@@ -343,9 +400,8 @@ dcsim_after_step(void *ctx, struct sim *s, const struct sim_observation *o)
 			double pr = d->p.release_pole_per_s;
 
 			/* (p + k)(p^2 + c1 p + c0) = (p + pr)^3 */
-			d->ctl.p.k_per_s = pr;
-			d->ctl.p.c1_per_s = 2 * pr;
-			d->ctl.p.c0_per_s2 = pr * pr;
+			set_gains(d, pr, 2 * pr, pr * pr);
+			d->schedule = 1;
 		}
 	}
 	if (coupling_mode(&d->cpl) != o->end_mode)

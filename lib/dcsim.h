@@ -77,6 +77,15 @@ struct dcsim_params {
 	 * clear within the end cars' vibration; 0 keeps the gains of ctl.
 	 */
 	double release_pole_per_s;
+	/*
+	 * ... until the designed reference (without rg) has opened this far
+	 * (m); then the poles go back to ctl's over release_blend_s.  The
+	 * fast loop follows the inter-train sensor's noise into the T/B
+	 * command (+-5 kN); once the faces are out of each other's reach it
+	 * is no longer needed.  <= 0: fast for the rest of the run.
+	 */
+	double release_span_m;
+	double release_blend_s;
 	struct comms_params comms;
 	struct sensors_params sensors;
 	struct dcctl_params ctl;
@@ -96,6 +105,11 @@ struct dcsim {
 	double gap_target_m;            /* reference + rg */
 	double ref_now[4];
 	double last_ctl_t_s;
+	/* Gain schedule state: 0 nominal, 1 fast (after the release),
+	 * 2 blending back since t_blend_s, 3 back to nominal. */
+	int schedule;
+	double t_blend_s;
+	double nominal_k, nominal_c1, nominal_c0;
 	double prev_t_s;                /* the last control call */
 	int have_prev;
 	const struct track *track;      /* for the grade (may be NULL) */
@@ -108,7 +122,8 @@ struct dcsim {
 	char err[256];
 };
 
-/* Defaults: couple, rg -5 mm, command at 30 s, release pole 5 1/s, seed 1,
+/* Defaults: couple, rg -5 mm, command at 30 s, release pole 5 1/s until
+ * the reference has opened 0.05 m, blended back over 2 s, seed 1,
  * disturbances on. */
 void dcsim_params_default(struct dcsim_params *p);
 

@@ -424,6 +424,10 @@ mk() { printf "$2" >"$T/$1"; }
 	assert_line --index 0 "trainsim: --duration: not a finite number: 'nan'"
 	run -2 "$BIN/trainsim" --train coupled --gap-m -1
 	assert_line --index 0 --regexp "^trainsim: --gap-m: must be in \[0, .*\]: '-1'$"
+	run -2 "$BIN/trainsim" --release-span -0.1
+	assert_line --index 0 "trainsim: --release-span: must be in [0, 1000]: '-0.1'"
+	run -2 "$BIN/trainsim" --release-blend inf
+	assert_line --index 0 "trainsim: --release-blend: not a finite number: 'inf'"
 }
 
 @test "bad option trainsim: --set unknown key, not a number, not key=value" {

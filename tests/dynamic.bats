@@ -120,6 +120,24 @@ contact_row() {
 	done
 }
 
+@test "dynamic: the fast release gains return once the reference has opened --release-span" {
+	# dcsim.h: the release pole (5 1/s) passes the inter-train sensor's
+	# noise into the follower's T/B; from 0.05 m of reference on the gains
+	# blend back to the 0.8 1/s poles.  Sample-to-sample change of
+	# follower_tb_N over 45-110 s (the reference passes 0.05 m at about
+	# 38 s): measured 58 N with the default, 396 N with --release-span 0;
+	# thresholds 150 N and 300 N.
+	step_rms() {
+		awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+			$1 > 45 && $1 < 110 { x = $c["follower_tb_N"]; if (p != "") { d = x - p; s += d * d; n++ }; p = x }
+			END { print sqrt(s / n) }' "$1"
+	}
+	"$BIN/trainsim" --rg 0.002 "$D/exp-d.csv" >"$BATS_TEST_TMPDIR/span.csv"
+	"$BIN/trainsim" --rg 0.002 --release-span 0 "$D/exp-d.csv" >"$BATS_TEST_TMPDIR/nospan.csv"
+	assert_close "$(step_rms "$BATS_TEST_TMPDIR/span.csv")" 0 0 150
+	run -0 awk -v r="$(step_rms "$BATS_TEST_TMPDIR/nospan.csv")" 'BEGIN { exit !(r > 300) }'
+}
+
 @test "dynamic: a reference without the needed columns is refused, naming the column" {
 	printf 't_s,gap_m\n0,34\n1,34\n' >"$D/bad.csv"
 	run -1 "$BIN/trainsim" "$D/bad.csv"
