@@ -600,7 +600,7 @@ main(int argc, char *argv[])
 	    consist_default(&base))
 		errx(1, "%s", consist_file ? msg : "out of memory");
 	if (cars > 0) {
-		if (consist_repeat(&cons, &base, (int)cars) < 0)
+		if (consist_lengthen(&cons, &base, (int)cars) < 0)
 			errx(1, "out of memory");
 		consist_free(&base);
 		base = cons;

@@ -339,25 +339,39 @@ params_check(const struct model_params *p, char *err, size_t errlen)
 	return 0;
 }
 
+/*
+ * One row; a value that differs from the default (a --set, a vehicle
+ * file) says so in the source column, with the default it replaced, so
+ * that a printed set never passes an edited value off as MODEL.md's.
+ */
 static int
-write_row(struct csvout *out, const char *prefix, const struct key *k, double v)
+write_row(struct csvout *out, const char *prefix, const struct key *k, double v,
+    double def)
 {
-	char name[128];
+	char name[128], source[96];
 
 	snprintf(name, sizeof name, "%s%s", prefix, k->name);
+	if (v == def)
+		snprintf(source, sizeof source, "%s", k->source);
+	else
+		snprintf(source, sizeof source, "changed (default %.17g)", def);
 	if (csvout_str(out, name) < 0 || csvout_num(out, v) < 0 ||
-	    csvout_str(out, k->unit) < 0 || csvout_str(out, k->source) < 0)
+	    csvout_str(out, k->unit) < 0 || csvout_str(out, source) < 0)
 		return -1;
 	return csvout_end_row(out);
 }
+
+#define FIELD(base, off) (*(const double *)((const char *)(base) + (off)))
 
 int
 params_write(const struct model_params *p, struct csvout *out)
 {
 	static const char *const head[] = { "parameter", "value", "unit", "source" };
+	struct model_params def;
 	size_t i;
 	int t;
 
+	params_default(&def);
 	if (csvout_header(out, head, 4) < 0)
 		return -1;
 	for (t = 0; t < PARAMS_NTYPES; t++) {
@@ -366,12 +380,13 @@ params_write(const struct model_params *p, struct csvout *out)
 		snprintf(prefix, sizeof prefix, "%s.", type_names[t]);
 		for (i = 0; i < NVKEYS; i++)
 			if (write_row(out, prefix, &vehicle_keys[i],
-			    *(const double *)((const char *)&p->vehicle[t] + vehicle_keys[i].off)) < 0)
+			    FIELD(&p->vehicle[t], vehicle_keys[i].off),
+			    FIELD(&def.vehicle[t], vehicle_keys[i].off)) < 0)
 				return -1;
 	}
 	for (i = 0; i < NMKEYS; i++)
-		if (write_row(out, "", &model_keys[i],
-		    *(const double *)((const char *)p + model_keys[i].off)) < 0)
+		if (write_row(out, "", &model_keys[i], FIELD(p, model_keys[i].off),
+		    FIELD(&def, model_keys[i].off)) < 0)
 			return -1;
 	return 0;
 }
@@ -507,6 +522,20 @@ consist_repeat(struct consist *dst, const struct consist *src, int n)
 		dst->type[i] = src->type[i % src->n];
 		dst->aero_Ns2pm2[i] = src->aero_Ns2pm2[i % src->n];
 	}
+	return 0;
+}
+
+int
+consist_lengthen(struct consist *dst, const struct consist *src, int n)
+{
+	int i;
+
+	if (consist_repeat(dst, src, n) < 0)
+		return -1;
+	/* The repeated units run in the first one's wake: only the train's
+	 * front car keeps the leading car's aerodynamic share. */
+	for (i = src->n; i < n && src->n > 1; i += src->n)
+		dst->aero_Ns2pm2[i] = src->aero_Ns2pm2[1];
 	return 0;
 }
 

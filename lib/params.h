@@ -70,6 +70,10 @@ int consist_default(struct consist *c);
 int consist_read(struct consist *c, const char *path, char *err, size_t errlen);
 /* A consist of N cars repeating SRC's cars cyclically. */
 int consist_repeat(struct consist *dst, const struct consist *src, int n);
+/* The same as one long train: a repeat of SRC's leading car takes the
+ * aerodynamic share of SRC's second car (the units behind the first run
+ * in its wake). */
+int consist_lengthen(struct consist *dst, const struct consist *src, int n);
 /* Two copies of SRC one behind the other (leader, follower). */
 int consist_double(struct consist *dst, const struct consist *src);
 void consist_free(struct consist *c);

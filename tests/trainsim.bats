@@ -33,7 +33,8 @@ setup() {
 	# An override is taken: a heavier car body decelerates a coasting train less.
 	printf 'parameter,value\nmotor.body_mass_kg,40000\n' >"$T/heavy.csv"
 	run -0 "$TS" --vehicle "$T/heavy.csv" --print-params
-	assert_line "motor.body_mass_kg,40000,kg,assumed (MODEL.md)"
+	assert_line "motor.body_mass_kg,40000,kg,changed (default 32000)"
+	assert_line "trailer.body_mass_kg,32000,kg,assumed (MODEL.md)"
 }
 
 @test "trainsim: force elements against closed forms (draft gear, envelopes, Rockl, Davis, Hertz, Polach, track)" {
@@ -83,6 +84,23 @@ coast_check() {	# model grade_permille
 	run -0 coast_check 2d 5
 	run -0 coast_check lumped 5
 	run -0 coast_check 2d -3
+}
+
+@test "trainsim: --cars 12 is one long train: one leading car's aero share (coasting, 1 %)" {
+	# Two units of MODEL.md s.4, one train: C = 3 + 11*0.6 = 9.6 N/(m/s)^2
+	# (a second leading car would make it 12: 12 % more resistance).
+	for model in lumped 2d; do
+		"$TS" --train single --cars 12 --start-m 400 --model "$model" --coast --no-noise \
+		    --duration 4 --rate 1 >"$T/coast12.csv"
+		run -0 awk -F, 'NR == 3 { v1 = $7 } NR == 5 { v3 = $7 } END {
+			M = 2 * (2 * 44400 + 4 * 48000); Me = M + 2 * (2 * 4 * 110 / 0.43^2 + 4 * 4 * 200 / 0.43^2)
+			v = (v1 + v3) / 2
+			want = -(M * (0.0059 + 1.18e-4 * v) + 9.6 * v * v) / Me
+			got = (v3 - v1) / 2
+			printf "got %.6g want %.6g\n", got, want
+			d = got - want; if (d < 0) d = -d; if (want < 0) want = -want
+			exit !(d <= 0.01 * want) }' "$T/coast12.csv"
+	done
 }
 
 @test "trainsim: cruising coupler forces: the lead trailer is pushed by its resistance (closed form, 0.1 %)" {
