@@ -41,6 +41,8 @@ struct csvin {
 	long lines_done;         /* LF bytes fed so far */
 	long row_line;           /* line where the current record starts */
 	long start_line;         /* same, for the record being parsed */
+	long open_line;          /* first line with a byte of that record, or 0 */
+	long field_line;         /* line where its last complete field ended */
 
 	char *buf;               /* fields of the record being parsed */
 	size_t buf_len, buf_cap;
@@ -129,6 +131,7 @@ on_field(void *s, size_t len, void *data)
 	}
 	if (in->nfields == 0)
 		in->start_line = in->lines_done + 1;
+	in->field_line = in->lines_done + 1;
 	in->offs[in->nfields++] = in->buf_len;
 	if (len > 0)
 		memcpy(in->buf + in->buf_len, s, len);
@@ -235,6 +238,7 @@ parse_record(struct csvin *in)
 	in->nfields = 0;
 	in->row_ready = 0;
 	in->bad = 0;
+	in->open_line = 0;
 
 	while (!in->row_ready) {
 		size_t start, end, fed;
@@ -248,8 +252,15 @@ parse_record(struct csvin *in)
 			if (in->eof) {
 				in->finished = 1;
 				if (csv_fini(&in->parser, on_field, on_row, in) != 0) {
-					in_err(in, "%s:%ld: unterminated quoted field",
-					    in->name, in->lines_done + 1);
+					/* The quote opened after the record's last
+					 * complete field, on the line that field
+					 * ended, or on the record's first line. */
+					long at = in->nfields > 0 ? in->field_line :
+					    in->open_line;
+
+					in_err(in, "%s:%ld: unterminated quoted field "
+					    "(open to the end of the input)", in->name,
+					    at > 0 ? at : in->lines_done + 1);
 					return -1;
 				}
 				if (in->bad)
@@ -272,6 +283,9 @@ parse_record(struct csvin *in)
 				eol = !(end == start && in->last_cr);
 			end++;
 		}
+		if (in->open_line == 0 && end > start && in->chunk[start] != '\n' &&
+		    in->chunk[start] != '\r')
+			in->open_line = in->lines_done + 1;
 		fed = csv_parse(&in->parser, in->chunk + start, end - start,
 		    on_field, on_row, in);
 		if (fed != end - start) {

@@ -17,13 +17,20 @@ mk() { printf "$2" >"$T/$1"; }
 
 # ---- malformed CSV ----
 
-@test "bad csv: unbalanced quote -> file:line: unterminated quoted field" {
+@test "bad csv: unbalanced quote -> file:line where the quote opened: unterminated quoted field" {
 	mk a.csv 'speed_kmh\n"80\n'
 	run -1 "$BIN/d0calc" "$T/a.csv"
-	assert_output "d0calc: $T/a.csv:3: unterminated quoted field"
-	mk g.csv "$GH"'\n0,1,0,0,0\n1,"1,0,0,0\n'
+	assert_output "d0calc: $T/a.csv:2: unterminated quoted field (open to the end of the input)"
+	mk g.csv "$GH"'\n0,1,0,0,0\n1,"1,0,0,0\n2,1,0,0,0\n'
 	run -1 "$BIN/metrics" "$T/g.csv"
-	assert_output "metrics: $T/g.csv:4: unterminated quoted field"
+	assert_output "metrics: $T/g.csv:3: unterminated quoted field (open to the end of the input)"
+	# after blank lines, and after a quoted field that spans two lines
+	mk b.csv 'speed_kmh\n\n\n"80\n\n'
+	run -1 "$BIN/d0calc" "$T/b.csv"
+	assert_output "d0calc: $T/b.csv:4: unterminated quoted field (open to the end of the input)"
+	mk h.csv "$GH"'\n0,1,0,0,0\n1,"a\nb",0,"0,0\n3,1,0,0,0\n'
+	run -1 "$BIN/metrics" "$T/h.csv"
+	assert_output "metrics: $T/h.csv:4: unterminated quoted field (open to the end of the input)"
 }
 
 @test "bad csv: a quote inside an unquoted field -> malformed quoting at its line" {
