@@ -42,7 +42,7 @@ static const char *const gapref_columns[] = {
 static const char *const trainsim_columns[] = {
 	"coupling_time_s", "decoupling_time_s", "max_end_coupler_force_N",
 	"max_acc_mps2", "max_jerk_mps3", "max_acc_10s_mps2",
-	"max_jerk_10s_mps3", "impacts", "max_impact_force_N",
+	"max_jerk_10s_mps3", "impacts", "max_impact_force_N", "release_time_s",
 };
 #define NGAPREF   ((int)(sizeof(gapref_columns) / sizeof(gapref_columns[0])))
 #define NTRAINSIM ((int)(sizeof(trainsim_columns) / sizeof(trainsim_columns[0])))
@@ -246,6 +246,7 @@ run_trainsim(struct csvin *in, struct csvout *out, const struct labels *lb,
 	num_or_blank(out, m.has_window, m.max_jerk_10s_mps3);
 	num_or_blank(out, m.has_decoupling, (double)m.impacts);
 	num_or_blank(out, m.has_decoupling, m.max_impact_force_N);
+	num_or_blank(out, m.released, m.release_time_s);
 	write_or_die(out, csvout_end_row(out));
 }
 

@@ -6,7 +6,7 @@
 #   case,rg_mm,seeds,touching,held
 # touching: runs with impacts > 0 (contacts after the first separation);
 # held: runs without, whose faces stayed in contact for more than 1 s
-# after the release (decoupling_time_s later than the command + 1 s).
+# after the release (decoupling_time_s - release_time_s > 1 s).
 # Cases:
 #   default          every disturbance of MODEL.md section 7 and the track
 #   no-irregularity  a smooth track (radio delays and sensor errors kept)
@@ -59,7 +59,7 @@ for c in $cases; do
 	done
 done >"$tmp/jobs"
 
-run_one() {     # case seed mm -> "case,mm,impacts,decoupling_time_s"
+run_one() {     # case seed mm -> "case,mm,impacts,decoupling_time_s,release_time_s"
 	rg=$(awk -v m="$3" 'BEGIN { printf "%.6f", m / 1000 }')
 	# shellcheck disable=SC2046
 	i=$(trainsim --track "$top/data/track-synthetic.csv" --seed "$2" --rg "$rg" \
@@ -70,7 +70,7 @@ run_one() {     # case seed mm -> "case,mm,impacts,decoupling_time_s"
 }
 cols() {
 	awk -F, 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
-		{ print $c["impacts"] "," $c["decoupling_time_s"] }'
+		{ print $c["impacts"] "," $c["decoupling_time_s"] "," $c["release_time_s"] }'
 }
 # JOBS background subshells, each taking every JOBS-th job.
 k=0
@@ -83,10 +83,9 @@ wait
 cat "$tmp"/rows.* >"$tmp/rows"
 echo "case,rg_mm,seeds,touching,held"
 # In the order of the job list.
-# tc: trainsim's default decoupling command time (--command-time).
-awk -v tc=30 'FNR == NR { k = $1 "," $3; if (!(k in want)) order[++n] = k; want[k] = 1; next }
+awk 'FNR == NR { k = $1 "," $3; if (!(k in want)) order[++n] = k; want[k] = 1; next }
 	{ split($0, f, ","); k = f[1] "," f[2]; runs[k]++
 	  if (f[3] + 0 > 0) hit[k]++
-	  else if (f[4] == "" || f[4] + 0 > tc + 1) held[k]++ }
+	  else if (f[4] == "" || f[4] - f[5] > 1) held[k]++ }
 	END { for (i = 1; i <= n; i++) { k = order[i]; print k "," runs[k] + 0 "," hit[k] + 0 "," held[k] + 0 } }' \
     "$tmp/jobs" "$tmp/rows"

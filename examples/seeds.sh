@@ -17,20 +17,22 @@ tanh) opts="--hr 0.082 --tm 90" ;;
 esac
 # shellcheck disable=SC2086
 d0calc | gapref --shape "$shape" --process decouple --d0 - $opts 2>/dev/null >"$tmp/ref.csv"
-seed=1
+seed=1 skip=1
 while [ "$seed" -le "$n" ]; do
 	for mm in $rga $rgb; do
 		rg=$(awk -v m="$mm" 'BEGIN { printf "%.6f", m / 1000 }')
 		# shellcheck disable=SC2086
 		trainsim --track "$top/data/track-synthetic.csv" --seed "$seed" --rg "$rg" ${TRAINSIM_OPTS:-} \
 		    "$tmp/ref.csv" 2>/dev/null |
-		    metrics --label seed="$seed" --label rg_mm="$mm" | tail -n 1
+		    metrics --label seed="$seed" --label rg_mm="$mm" | tail -n +"$skip"
+		skip=2          # the header once
 	done
 	seed=$((seed + 1))
 done >"$tmp/rows.csv"
 cat "$tmp/rows.csv"
 awk -F, -v a="$rga" -v b="$rgb" '
-	{ runs[$2]++; if ($(NF - 1) + 0 > 0) hit[$2]++ }
+	NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
+	{ runs[$2]++; if ($c["impacts"] + 0 > 0) hit[$2]++ }
 	END {
 		printf "impacts after release: RG@DI %s mm: %d of %d seeds; RG@DI %s mm: %d of %d seeds\n",
 		    a, hit[a] + 0, runs[a], b, hit[b] + 0, runs[b]

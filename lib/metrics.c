@@ -49,8 +49,10 @@ metrics_trainsim_add(struct metrics_trainsim *m, double t_s, double gap_m,
 			m->coupling_time_s = t_s;
 			open_window(m, t_s);
 		}
-		if (m->prev_coupled && !coupled)
+		if (m->prev_coupled && !coupled && !m->released) {
 			m->released = 1;
+			m->release_time_s = t_s;
+		}
 	}
 	if (m->has_decoupling) {
 		if (gap_m <= 0.0) {

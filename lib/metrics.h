@@ -25,7 +25,9 @@ void metrics_gapref_add(struct metrics_gapref *m, double rate_mps,
 /*
  * A trainsim stream.  Events (MODEL.md section 8):
  *   coupling time: the first row with coupled = 1 after a row with 0;
- *   decoupling time: after coupled went 1 -> 0, the first row with gap > 0;
+ *   release time: the first row with coupled = 0 after a row with 1;
+ *   decoupling time: after that, the first row with gap > 0 (the time in
+ *   between is how long the faces stayed pressed together);
  *   impacts: after the decoupling time, each new run of rows with
  *   gap <= 0 (a contact), and the largest |end coupler force| on them.
  * Acceleration and jerk are those of the follower's first vehicle, the
@@ -37,6 +39,7 @@ struct metrics_trainsim {
 	long rows;
 	int prev_coupled;
 	int released;            /* coupled went 1 -> 0 */
+	double release_time_s;
 	int has_coupling, has_decoupling, has_window;
 	double coupling_time_s;
 	double decoupling_time_s;

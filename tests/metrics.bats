@@ -73,7 +73,7 @@ sine_stream() {
 @test "metrics: a coupling run: coupling time, forces, acceleration and jerk" {
 	coupling_stream >"$BATS_TEST_TMPDIR/c.csv"
 	run -0 "$BIN/metrics" "$BATS_TEST_TMPDIR/c.csv"
-	assert_line --index 0 "coupling_time_s,decoupling_time_s,max_end_coupler_force_N,max_acc_mps2,max_jerk_mps3,max_acc_10s_mps2,max_jerk_10s_mps3,impacts,max_impact_force_N"
+	assert_line --index 0 "coupling_time_s,decoupling_time_s,max_end_coupler_force_N,max_acc_mps2,max_jerk_mps3,max_acc_10s_mps2,max_jerk_10s_mps3,impacts,max_impact_force_N,release_time_s"
 	# The first row with coupled = 1 is t = 50 s exactly.
 	[ "$(echo "$output" | col coupling_time_s)" = 50 ]
 	# No decoupling: no decoupling time, no impacts (empty fields).
@@ -102,6 +102,7 @@ sine_stream() {
 	# Released at 40 s, in contact until 40.5 s: the first gap > 0 is at
 	# the next sample, 40.501 s (1e-12).
 	assert_close "$(echo "$output" | col decoupling_time_s)" 40.501 1e-12
+	[ "$(echo "$output" | col release_time_s)" = 40 ]
 	# Two separate contacts after decoupling, the larger 6 kN (1e-9).
 	[ "$(echo "$output" | col impacts)" = 2 ]
 	assert_close "$(echo "$output" | col max_impact_force_N)" 6000 1e-9
@@ -121,6 +122,9 @@ sine_stream() {
 		for (i = 0; i <= 100; i++) { t = i / 10; printf "%.17g,%.17g,%d,0,0\n", t, t < 5 ? 0 : t - 5, t < 3 ? 1 : 0 } }' >"$BATS_TEST_TMPDIR/n.csv"
 	run -0 "$BIN/metrics" "$BATS_TEST_TMPDIR/n.csv"
 	assert_close "$(echo "$output" | col decoupling_time_s)" 5.1 1e-12
+	# Released at the first row with coupled = 0 (t = 3 s): pressed
+	# together for 2.1 s, which counts as no impact.
+	[ "$(echo "$output" | col release_time_s)" = 3 ]
 	[ "$(echo "$output" | col impacts)" = 0 ]
 	[ "$(echo "$output" | col max_impact_force_N)" = 0 ]
 }
@@ -132,7 +136,7 @@ sine_stream() {
 	# filter starts at rest and after 1 s of the ramp from 0.1 to -0.2
 	# has settled on its slope, 0.3 m/s^3 (decay exp(-zeta w t) = e^-44;
 	# tolerance 1e-9).
-	[ "$(echo "$output" | sed -n 2p | cut -d, -f1-4,6-)" = ",,0,0.20000000000000001,,,," ]
+	[ "$(echo "$output" | sed -n 2p | cut -d, -f1-4,6-)" = ",,0,0.20000000000000001,,,,," ]
 	assert_close "$(echo "$output" | col max_jerk_mps3)" 0.3 1e-9
 }
 
