@@ -101,7 +101,8 @@ write_header(struct csvout *out, const struct train *tr, int full)
 {
 	static const char *const base[] = { "t_s", "gap_m", "gap_ref_m", "gap_meas_m",
 	    "coupled", "end_coupler_force_N", "leader_v_mps", "follower_v_mps",
-	    "leader_tb_N", "follower_tb_N", "f1_acc_mps2", "gap_target_m", "gap_rate_mps", "f1_jerk_mps3" };
+	    "leader_tb_N", "follower_tb_N", "f1_acc_mps2", "gap_target_m", "gap_rate_mps", "f1_jerk_mps3",
+	    "gap_est_m" };
 	const int nbase = (int)(sizeof base / sizeof base[0]);
 	int n = tr->n, i, k = 0, nmot = 0, ncols, rc;
 	char **names, *store;
@@ -208,6 +209,12 @@ sample(void *ctx, struct sim *s)
 	if (two)
 		rc |= csvout_num(out, jerk_step(&o->jerk, s->t_s,
 		    train_car_acc(tr, s->dydt, tr->split)));
+	else
+		rc |= csvout_blank(out);
+	/* The controller's own filtered gap, once it runs (or tracks while
+	 * latched): what it acts on, against gap_m and gap_meas_m. */
+	if (o->dc != NULL && o->dc->ctl.started && isfinite(o->dc->ctl.gap_hat_m))
+		rc |= csvout_num(out, o->dc->ctl.gap_hat_m);
 	else
 		rc |= csvout_blank(out);
 	if (o->full) {

@@ -393,12 +393,18 @@ dcctl_step(struct dcctl *c, const struct dcctl_input *in0)
 
 	if (!c->started)
 		dcctl_start(c, in, isfinite(in->tb_force_N) ? in->tb_force_N : 0);
-	if (c->fresh || !(in->dt_s > 0))
-		c->fresh = 0;           /* nothing to advance */
+	/* Started at this very instant, or no time since the last call:
+	 * nothing to advance.  Started at an earlier call (the handover
+	 * returns the running command, the law takes over one period
+	 * later): that period is advanced like any other. */
+	if ((c->fresh && !(in->t_s > c->t_prev_s)) || !(in->dt_s > 0))
+		c->fresh = 0;
 	else {
 		double fa0 = c->fa_hat_N;
 		double fa_mean = lag_advance(&c->fa_hat_N, c->u_N, p->tau_s,
 		    in->dt_s);
+
+		c->fresh = 0;
 
 		if (isfinite(in->tb_force_N)) {
 			fa_mean = 0.5 * (fa0 + in->tb_force_N);
