@@ -15,6 +15,7 @@
 #define CLI_H
 
 #include <err.h>
+#include <getopt.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -55,6 +56,60 @@ exit_after_stdout(void)
 	if (fflush(stdout) != 0 || ferror(stdout))
 		err(1, "write error");
 	exit(0);
+}
+
+/*
+ * Usage errors, alike in every filter: the command sets cli_usage_text
+ * to its synopsis first thing in main; cli_usage prints it on stderr and
+ * exits 2, cli_bad_option says why first.  --help and --version use the
+ * option values CLI_OPT_HELP and CLI_OPT_VERSION, and the switch over
+ * getopt_long's result ends in
+ *     default: cli_other_option(ch, argv, "prog");
+ * which answers those two and getopt's complaints (a missing value, an
+ * unknown option, named as the user wrote it).
+ */
+enum { CLI_OPT_HELP = 1000, CLI_OPT_VERSION };
+
+static const char *cli_usage_text __attribute__((unused)) = "";
+
+_Noreturn static inline void
+cli_usage(void)
+{
+	fputs(cli_usage_text, stderr);
+	exit(2);
+}
+
+_Noreturn static inline void
+cli_bad_option(const char *msg)
+{
+	warnx("%s", msg);
+	cli_usage();
+}
+
+_Noreturn static inline void
+cli_other_option(int ch, char *argv[], const char *prog)
+{
+	if (ch == CLI_OPT_HELP) {
+		fputs(cli_usage_text, stdout);
+		exit_after_stdout();
+	}
+	if (ch == CLI_OPT_VERSION) {
+		printf("%s %s\n", prog, DYNCOUPLE_VERSION);
+		exit_after_stdout();
+	}
+	warnx(ch == ':' ? "%s: missing value" : "%s: unknown option",
+	    argv[optind - 1]);
+	cli_usage();
+}
+
+/* After the options: at most MAX operands (ARGC, ARGV past them). */
+static inline void
+cli_max_operands(int argc, char *argv[], int max)
+{
+	if (argc > max) {
+		warnx("%s: extra operand", argv[max]);
+		cli_usage();
+	}
 }
 
 /* A failed csvout call (STATUS != 0) ends the run: exit 1 with its reason. */

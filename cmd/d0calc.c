@@ -31,24 +31,7 @@ static const char *const result_columns[] = {
 };
 #define NRESULTS ((int)(sizeof(result_columns) / sizeof(result_columns[0])))
 
-enum { OPT_HELP = 256, OPT_VERSION, OPT_PRECISION, OPT_PARAM };
-
-
-
-static void
-usage(void)
-{
-	fputs(USAGE, stderr);
-	exit(2);
-}
-
-/* A bad option value: the message, then the usage, exit 2. */
-static void
-bad_option(const char *msg)
-{
-	warnx("%s", msg);
-	usage();
-}
+enum { OPT_PRECISION = 256, OPT_PARAM };
 
 /*
  * Writes the row of P; returns -1 (nothing written) when a result is not
@@ -182,12 +165,13 @@ main(int argc, char *argv[])
 		    required_argument, NULL, OPT_PARAM };
 	longopts[i++] = (struct option){ "precision", required_argument,
 	    NULL, OPT_PRECISION };
-	longopts[i++] = (struct option){ "help", no_argument, NULL, OPT_HELP };
+	longopts[i++] = (struct option){ "help", no_argument, NULL, CLI_OPT_HELP };
 	longopts[i++] = (struct option){ "version", no_argument, NULL,
-	    OPT_VERSION };
+	    CLI_OPT_VERSION };
 	longopts[i] = (struct option){ 0 };
 
 	d0_defaults(&p);
+	cli_usage_text = USAGE;
 	opterr = 0;
 	while ((ch = getopt_long(argc, argv, ":", longopts, &idx)) != -1) {
 		switch (ch) {
@@ -197,48 +181,34 @@ main(int argc, char *argv[])
 			if (opt_strtod(optarg, &p.v[idx]) != 0) {
 				snprintf(msg, sizeof(msg), "%s: not a finite "
 				    "number: '%s'", argbuf, optarg);
-				bad_option(msg);
+				cli_bad_option(msg);
 			}
 			reason = d0_check_param((enum d0_param)idx, p.v[idx]);
 			if (reason != NULL) {
 				snprintf(msg, sizeof(msg), "%s: %s: '%s'",
 				    argbuf, reason, optarg);
-				bad_option(msg);
+				cli_bad_option(msg);
 			}
 			given[idx] = optarg;
 			break;
 		case OPT_PRECISION:
 			if (opt_long("--precision", optarg, 1, 17, &precision,
 			    msg, sizeof(msg)) != 0)
-				bad_option(msg);
-			break;
-		case OPT_HELP:
-			fputs(USAGE, stdout);
-			exit_after_stdout();
-		case OPT_VERSION:
-			printf("d0calc %s\n", DYNCOUPLE_VERSION);
-			exit_after_stdout();
-		case ':':
-			warnx("%s: missing value", argv[optind - 1]);
-			usage();
+				cli_bad_option(msg);
 			break;
 		default:
-			warnx("%s: unknown option", argv[optind - 1]);
-			usage();
+			cli_other_option(ch, argv, "d0calc");
 		}
 	}
 	argc -= optind;
 	argv += optind;
-	if (argc > 1) {
-		warnx("%s: extra operand", argv[1]);
-		usage();
-	}
+	cli_max_operands(argc, argv, 1);
 	bad = d0_check(&p, &reason);
 	if (bad >= 0) {
 		snprintf(msg, sizeof(msg), "--%s: %s: '%s'",
 		    d0_param_info[bad].option, reason,
 		    given[bad] ? given[bad] : "default");
-		bad_option(msg);
+		cli_bad_option(msg);
 	}
 
 	for (i = 0; i < D0_NPARAMS; i++)
@@ -250,7 +220,7 @@ main(int argc, char *argv[])
 	if (argc == 1)
 		run_file(&out, argv[0], &p);
 	else if (write_row(&out, &p) != 0)
-		bad_option("the result overflows: parameters too large");
+		cli_bad_option("the result overflows: parameters too large");
 	write_or_die(&out, csvout_flush(&out));
 	return 0;
 }

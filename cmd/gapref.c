@@ -26,7 +26,7 @@
 
 enum {
 	OPT_SHAPE = 256, OPT_PROCESS, OPT_D0, OPT_HR, OPT_TM, OPT_AMAX,
-	OPT_PRE, OPT_POST, OPT_DT, OPT_PRECISION, OPT_HELP, OPT_VERSION
+	OPT_PRE, OPT_POST, OPT_DT, OPT_PRECISION
 };
 
 static const struct option longopts[] = {
@@ -40,8 +40,8 @@ static const struct option longopts[] = {
 	{ "post",      required_argument, NULL, OPT_POST },
 	{ "dt",        required_argument, NULL, OPT_DT },
 	{ "precision", required_argument, NULL, OPT_PRECISION },
-	{ "help",      no_argument,       NULL, OPT_HELP },
-	{ "version",   no_argument,       NULL, OPT_VERSION },
+	{ "help",      no_argument,       NULL, CLI_OPT_HELP },
+	{ "version",   no_argument,       NULL, CLI_OPT_VERSION },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -50,22 +50,6 @@ static const char *const processes[] = { "couple", "decouple", NULL };
 static const char *const columns[] = {
 	"t_s", "gap_m", "gap_rate_mps", "gap_acc_mps2", "gap_jerk_mps3",
 };
-
-
-
-static void
-usage(void)
-{
-	fputs(USAGE, stderr);
-	exit(2);
-}
-
-static void
-bad_option(const char *msg)
-{
-	warnx("%s", msg);
-	usage();
-}
 
 /*
  * The starting gap from the first data row of a d0calc stream on
@@ -122,7 +106,7 @@ parse_double(const char *name, const char *arg, double lo, int lo_open,
 	else
 		r = opt_double(name, arg, lo, HUGE_VAL, out, msg, sizeof(msg));
 	if (r != 0)
-		bad_option(msg);
+		cli_bad_option(msg);
 }
 
 /* Warns when the reference breaks one of the article's design limits. */
@@ -161,19 +145,20 @@ parse_args(int argc, char *argv[], struct args *a)
 	*a = (struct args){ .shape = -1, .process = -1, .d0 = GAPREF_D0,
 	    .hr = GAPREF_TANH_HR, .amax = GAPREF_EXP_AMAX, .pre = GAPREF_HOLD,
 	    .post = GAPREF_HOLD, .dt = DEFAULT_DT, .precision = 17 };
+	cli_usage_text = USAGE;
 	opterr = 0;
 	while ((ch = getopt_long(argc, argv, ":", longopts, NULL)) != -1) {
 		switch (ch) {
 		case OPT_SHAPE:
 			if (opt_choice("--shape", optarg, shapes, &a->shape, msg,
 			    sizeof(msg)) != 0)
-				bad_option(msg);
+				cli_bad_option(msg);
 			a->shape_arg = optarg;
 			break;
 		case OPT_PROCESS:
 			if (opt_choice("--process", optarg, processes,
 			    &a->process, msg, sizeof(msg)) != 0)
-				bad_option(msg);
+				cli_bad_option(msg);
 			a->process_arg = optarg;
 			break;
 		case OPT_D0:
@@ -182,7 +167,7 @@ parse_args(int argc, char *argv[], struct args *a)
 				if (a->d0 > D0_MAX_M) {
 					snprintf(msg, sizeof(msg), "--d0: must be at "
 					    "most 100000 (m): '%s'", optarg);
-					bad_option(msg);
+					cli_bad_option(msg);
 				}
 			}
 			a->d0_arg = optarg;
@@ -211,31 +196,17 @@ parse_args(int argc, char *argv[], struct args *a)
 		case OPT_PRECISION:
 			if (opt_long("--precision", optarg, 1, 17, &a->precision,
 			    msg, sizeof(msg)) != 0)
-				bad_option(msg);
-			break;
-		case OPT_HELP:
-			fputs(USAGE, stdout);
-			exit_after_stdout();
-		case OPT_VERSION:
-			printf("gapref %s\n", DYNCOUPLE_VERSION);
-			exit_after_stdout();
-		case ':':
-			warnx("%s: missing value", argv[optind - 1]);
-			usage();
+				cli_bad_option(msg);
 			break;
 		default:
-			warnx("%s: unknown option", argv[optind - 1]);
-			usage();
+			cli_other_option(ch, argv, "gapref");
 		}
 	}
-	if (optind < argc) {
-		warnx("%s: extra operand", argv[optind]);
-		usage();
-	}
+	cli_max_operands(argc - optind, argv + optind, 0);
 	if (a->shape_arg == NULL)
-		bad_option("--shape: missing (one of tanh, exp)");
+		cli_bad_option("--shape: missing (one of tanh, exp)");
 	if (a->process_arg == NULL)
-		bad_option("--process: missing (one of couple, decouple)");
+		cli_bad_option("--process: missing (one of couple, decouple)");
 }
 
 /* An option that belongs to the other shape. */
@@ -246,7 +217,7 @@ other_shape(const char *name, const char *arg, const char *shape)
 
 	snprintf(msg, sizeof(msg), "%s: only for --shape %s: '%s'", name,
 	    shape, arg);
-	bad_option(msg);
+	cli_bad_option(msg);
 }
 
 static enum gapref_status
@@ -278,10 +249,10 @@ setup_exp(struct args *a, struct gapref *g)
 		snprintf(msg, sizeof(msg), "--tm: must be greater than 10 for "
 		    "--shape exp (Eq 7: sigma = (0.5 tm - 5)/3 > 0): '%s'",
 		    a->tm_arg);
-		bad_option(msg);
+		cli_bad_option(msg);
 	}
 	if (a->d0_arg != NULL && a->amax_arg != NULL && a->tm_arg != NULL)
-		bad_option("--d0, --amax, --tm: give at most two with --shape "
+		cli_bad_option("--d0, --amax, --tm: give at most two with --shape "
 		    "exp (the third follows from the closure)");
 	if (a->d0_arg != NULL && strcmp(a->d0_arg, "-") == 0)
 		a->d0 = read_d0();
@@ -294,11 +265,11 @@ setup_exp(struct args *a, struct gapref *g)
 	else if (gapref_exp_tm(a->d0, a->amax, &a->tm) != GAPREF_OK) {
 		snprintf(msg, sizeof(msg), "--tm: no tm closes d0 %g m with "
 		    "amax %g m/s^2", a->d0, a->amax);
-		bad_option(msg);
+		cli_bad_option(msg);
 	}
 	if (!isfinite(a->d0) || !isfinite(a->amax) || !(a->d0 > 0.0) ||
 	    !(a->amax > 0.0))
-		bad_option("exp: the derived value is out of range: parameters "
+		cli_bad_option("exp: the derived value is out of range: parameters "
 		    "too large or too small");
 	if (a->d0_arg == NULL)
 		warnx("exp: implied d0 %.6g m", a->d0);
@@ -323,7 +294,7 @@ write_reference(const struct gapref *g, double dt, int precision)
 	if (steps > MAX_ROWS) {
 		snprintf(msg, sizeof(msg), "--dt: too small for a duration of "
 		    "%g s: '%g'", total, dt);
-		bad_option(msg);
+		cli_bad_option(msg);
 	}
 	n = (long)ceil(steps - 1e-9);
 	csvout_init(&out, 1, precision);
@@ -362,7 +333,7 @@ main(int argc, char *argv[])
 	else
 		st = setup_exp(&a, &g);
 	if (st == GAPREF_OVERFLOW)
-		bad_option(gapref_strerror(st));
+		cli_bad_option(gapref_strerror(st));
 	if (st != GAPREF_OK)
 		errx(1, "cannot set up the reference: %s", gapref_strerror(st));
 	check_limits(&g);

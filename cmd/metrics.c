@@ -25,14 +25,14 @@
 #define MAX_LABELS 64
 #define LABEL_LEN  256
 
-enum { OPT_LABEL = 256, OPT_CUTOFF, OPT_PRECISION, OPT_HELP, OPT_VERSION };
+enum { OPT_LABEL = 256, OPT_CUTOFF, OPT_PRECISION };
 
 static const struct option longopts[] = {
 	{ "label",       required_argument, NULL, OPT_LABEL },
 	{ "jerk-cutoff", required_argument, NULL, OPT_CUTOFF },
 	{ "precision",   required_argument, NULL, OPT_PRECISION },
-	{ "help",        no_argument,       NULL, OPT_HELP },
-	{ "version",     no_argument,       NULL, OPT_VERSION },
+	{ "help",        no_argument,       NULL, CLI_OPT_HELP },
+	{ "version",     no_argument,       NULL, CLI_OPT_VERSION },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -53,21 +53,6 @@ struct labels {
 	const char *value[MAX_LABELS];
 	char buf[MAX_LABELS][LABEL_LEN];
 };
-
-
-static void
-usage(void)
-{
-	fputs(USAGE, stderr);
-	exit(2);
-}
-
-static void
-bad_option(const char *msg)
-{
-	warnx("%s", msg);
-	usage();
-}
 
 static void
 die_in(struct csvin *in)
@@ -98,22 +83,22 @@ add_label(struct labels *lb, const char *arg)
 	if (lb->n == MAX_LABELS) {
 		snprintf(msg, sizeof(msg), "--label: more than %d labels: '%s'",
 		    MAX_LABELS, arg);
-		bad_option(msg);
+		cli_bad_option(msg);
 	}
 	if (opt_label("--label", arg, lb->buf[lb->n], LABEL_LEN,
 	    &lb->key[lb->n], &lb->value[lb->n], msg, sizeof(msg)) != 0)
-		bad_option(msg);
+		cli_bad_option(msg);
 	for (i = 0; i < lb->n; i++) {
 		if (strcmp(lb->key[i], lb->key[lb->n]) == 0) {
 			snprintf(msg, sizeof(msg), "--label: duplicate key: "
 			    "'%s'", arg);
-			bad_option(msg);
+			cli_bad_option(msg);
 		}
 	}
 	if (is_metric_column(lb->key[lb->n])) {
 		snprintf(msg, sizeof(msg), "--label: key is a metric's column: "
 		    "'%s'", arg);
-		bad_option(msg);
+		cli_bad_option(msg);
 	}
 	lb->n++;
 }
@@ -261,6 +246,7 @@ main(int argc, char *argv[])
 	struct csvout out;
 	int ch;
 
+	cli_usage_text = USAGE;
 	opterr = 0;
 	while ((ch = getopt_long(argc, argv, ":", longopts, NULL)) != -1) {
 		switch (ch) {
@@ -270,34 +256,20 @@ main(int argc, char *argv[])
 		case OPT_CUTOFF:
 			if (opt_double_gt("--jerk-cutoff", optarg, 0.0, 1e9,
 			    &cutoff, msg, sizeof(msg)) != 0)
-				bad_option(msg);
+				cli_bad_option(msg);
 			break;
 		case OPT_PRECISION:
 			if (opt_long("--precision", optarg, 1, 17, &precision,
 			    msg, sizeof(msg)) != 0)
-				bad_option(msg);
-			break;
-		case OPT_HELP:
-			fputs(USAGE, stdout);
-			exit_after_stdout();
-		case OPT_VERSION:
-			printf("metrics %s\n", DYNCOUPLE_VERSION);
-			exit_after_stdout();
-		case ':':
-			warnx("%s: missing value", argv[optind - 1]);
-			usage();
+				cli_bad_option(msg);
 			break;
 		default:
-			warnx("%s: unknown option", argv[optind - 1]);
-			usage();
+			cli_other_option(ch, argv, "metrics");
 		}
 	}
 	argc -= optind;
 	argv += optind;
-	if (argc > 1) {
-		warnx("%s: extra operand", argv[1]);
-		usage();
-	}
+	cli_max_operands(argc, argv, 1);
 
 	if ((in = csvin_open(argc == 1 ? argv[0] : "-", msg, sizeof(msg))) ==
 	    NULL)
