@@ -55,20 +55,22 @@ setup() {
 	assert_line --partial "3 symmetric modes checked, 0 failure(s)"
 }
 
-# Coasting closed form (MODEL.md s.4 values): M = 2*44400 + 4*48000 kg;
-# the spin inertia adds 4*J/r^2 per car (110 and 200 kg m^2, r = 0.43 m);
-# a = -(M*(0.0059 + 1.18e-4*v) + 6*v^2 + M*g*sin(atan(grade/1000)))/M_eff.
-coast_check() {	# model grade_permille
-	local track=()
+# Coasting closed form (MODEL.md s.4 values): M = 2*44400 + 4*48000 kg
+# per 6 cars; the spin inertia adds 4*J/r^2 per car (110 and 200 kg m^2,
+# r = 0.43 m); a = -(M*(0.0059 + 1.18e-4*v) + C*v^2 +
+# M*g*sin(atan(grade/1000)))/M_eff, C = 6 N/(m/s)^2 for one unit.
+coast_check() {	# model grade_permille [cars C]
+	local track=() cars=${3:-6} C=${4:-6}
 	if [ "$2" != 0 ]; then
 		printf 'x_m,grade_permille,radius_m\n0,%s,0\n20000,%s,0\n' "$2" "$2" >"$T/grade.csv"
 		track=(--track "$T/grade.csv")
 	fi
-	"$TS" --train single --model "$1" --coast --no-noise --duration 4 --rate 1 "${track[@]}" >"$T/coast.csv"
-	awk -F, -v grade="$2" 'NR == 3 { v1 = $7 } NR == 5 { v3 = $7 } END {
-		M = 2 * 44400 + 4 * 48000; Me = M + 2 * 4 * 110 / 0.43^2 + 4 * 4 * 200 / 0.43^2
+	"$TS" --train single --model "$1" --coast --no-noise --duration 4 --rate 1 \
+	    --cars "$cars" --start-m 400 "${track[@]}" >"$T/coast.csv"
+	awk -F, -v grade="$2" -v units="$((cars / 6))" -v C="$C" 'NR == 3 { v1 = $7 } NR == 5 { v3 = $7 } END {
+		M = units * (2 * 44400 + 4 * 48000); Me = M + units * (2 * 4 * 110 / 0.43^2 + 4 * 4 * 200 / 0.43^2)
 		v = (v1 + v3) / 2; th = atan2(grade / 1000, 1)
-		want = -(M * (0.0059 + 1.18e-4 * v) + 6 * v * v + M * 9.81 * sin(th)) / Me
+		want = -(M * (0.0059 + 1.18e-4 * v) + C * v * v + M * 9.81 * sin(th)) / Me
 		got = (v3 - v1) / 2
 		printf "got %.6g want %.6g\n", got, want
 		d = got - want; if (d < 0) d = -d; if (want < 0) want = -want
@@ -89,18 +91,8 @@ coast_check() {	# model grade_permille
 @test "trainsim: --cars 12 is one long train: one leading car's aero share (coasting, 1 %)" {
 	# Two units of MODEL.md s.4, one train: C = 3 + 11*0.6 = 9.6 N/(m/s)^2
 	# (a second leading car would make it 12: 12 % more resistance).
-	for model in lumped 2d; do
-		"$TS" --train single --cars 12 --start-m 400 --model "$model" --coast --no-noise \
-		    --duration 4 --rate 1 >"$T/coast12.csv"
-		run -0 awk -F, 'NR == 3 { v1 = $7 } NR == 5 { v3 = $7 } END {
-			M = 2 * (2 * 44400 + 4 * 48000); Me = M + 2 * (2 * 4 * 110 / 0.43^2 + 4 * 4 * 200 / 0.43^2)
-			v = (v1 + v3) / 2
-			want = -(M * (0.0059 + 1.18e-4 * v) + 9.6 * v * v) / Me
-			got = (v3 - v1) / 2
-			printf "got %.6g want %.6g\n", got, want
-			d = got - want; if (d < 0) d = -d; if (want < 0) want = -want
-			exit !(d <= 0.01 * want) }' "$T/coast12.csv"
-	done
+	run -0 coast_check lumped 0 12 9.6
+	run -0 coast_check 2d 0 12 9.6
 }
 
 @test "trainsim: cruising coupler forces: the lead trailer is pushed by its resistance (closed form, 0.1 %)" {
