@@ -13,7 +13,7 @@ DOCDIR  ?= $(PREFIX)/share/doc/dyncouple
 CC      ?= cc
 CFLAGS  ?= -O2 -g
 WARN     = -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes
-STD      = -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE
+STD      = -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -fno-math-errno -fno-trapping-math
 LDLIBS   = -lcsv -lgsl -lgslcblas -lm
 VERSION  = 0.1.0
 

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "ode.h"
+#include "simd.h"
 
 int
 ode_rk4_init(struct ode_rk4 *s, size_t dim)
@@ -169,7 +170,7 @@ ode_ark_free(struct ode_ark *s)
  * most three terms a pass, zero weights skipped.  The same sum, in the
  * same order, for every entry.
  */
-static void
+static VEC_CLONES void
 stage_sum(double *y, const double *y0, double *const *f, const double *w, int nj, double h,
     size_t lo, size_t len)
 {

@@ -20,6 +20,7 @@
 #include "draftgear.h"
 #include "resistance.h"
 #include "traction.h"
+#include "simd.h"
 #include "train.h"
 #include "wheelrail.h"
 
@@ -259,7 +260,7 @@ wheelset_contact(const struct train *tr, size_t k, double x, double z, double vx
  * the frames' and wheelsets' accelerations; independent from car to car,
  * so any split of the cars over threads gives the same bits.
  */
-static void
+static VEC_CLONES void
 rhs_2d_cars(const struct train *tr, const double *y, double *dydt, double *fi,
     enum rhs_part part, size_t c0, size_t c1)
 {
@@ -525,23 +526,47 @@ train_imex_ranges(const struct train *tr, int *nranges, size_t lo[2], size_t len
 /* Newton's iterations of one wheelset's stage equation before giving up. */
 #define STIFF_MAXIT 50
 
+
 /*
  * Creep force F_creep at force F of the stage equation (v_xw and omega*r
- * follow from F) and, with DR non-NULL, R'(F) = 1 - dF_creep/dF.
+ * follow from F) and, with DR non-NULL, R'(F) = 1 - dF_creep/dF.  SMALL,
+ * LARGE: as in wheelrail_creep_core.
  */
-static inline double
+static ALWAYS_INLINE double
 creep_at(const struct train *tr, size_t k, double a, double nrm, double sq, double zvx,
-    double zomr, double f, double *dr)
+    double zomr, double f, double *dr, int small, double *large)
 {
 	double im = tr->inv_mw[k], rr = tr->r[k] * tr->w_r_inv_j[k];
 	double v = zvx + a * im * f, omr = zomr - a * rr * f, dfo, dfv, c;
-	double vden = v > TRAIN_VMIN_MPS ? v : TRAIN_VMIN_MPS;
+	double vden = v > TRAIN_VMIN_MPS ? v : TRAIN_VMIN_MPS, imdfv;
 
 	if (!dr)
-		return wheelrail_creep(&tr->wr, nrm, sq, vden, omr);
-	c = wheelrail_creep_jac(&tr->wr, nrm, sq, vden, omr, &dfo, &dfv);
-	*dr = 1.0 + a * (rr * dfo - (v > TRAIN_VMIN_MPS ? im * dfv : 0.0));
+		return wheelrail_creep_core(&tr->wr, nrm, sq, vden, omr, small, large);
+	c = wheelrail_creep_jac_core(&tr->wr, nrm, sq, vden, omr, &dfo, &dfv, small, large);
+	imdfv = im * dfv;
+	*dr = 1.0 + a * (rr * dfo - (v > TRAIN_VMIN_MPS ? imdfv : 0.0));
 	return c;
+}
+
+/*
+ * The creep block's first two Newton steps for wheelset K from the
+ * previous stage's force (the second with the first one's derivative):
+ * *U the iterate, *DU its correction, *DR the inverse derivative.
+ */
+static ALWAYS_INLINE void
+creep_start(const struct train *tr, size_t k, double a, const double *y, const double *guess_fi,
+    double *u, double *du, double *dr, int small, double *large)
+{
+	const size_t ovx = tr->o_v + tr->o_wx, oom = tr->o_om;
+	const double *nrm = tr->s_nrm, *sq = tr->s_sq;
+	double f = guess_fi[ovx + k] / tr->inv_mw[k], zomr = y[oom + k] * tr->r[k], d, c;
+
+	c = creep_at(tr, k, a, nrm[k], sq[k], y[ovx + k], zomr, f, &d, small, large);
+	d = 1.0 / d;
+	*u = f - (f - c) * d;
+	*du = -(*u - creep_at(tr, k, a, nrm[k], sq[k], y[ovx + k], zomr, *u, NULL, small,
+	    large)) * d;
+	*dr = d;
 }
 
 /*
@@ -559,13 +584,15 @@ creep_at(const struct train *tr, size_t k, double a, double nrm, double sq, doub
  * for R(F) = F - F_creep(N, v_xw(F), r*omega(F)) with the analytic
  * derivative (wheelrail_creep_jac).  Each starts from the previous stage
  * (the same compression; the same creep force) and takes two steps, the
- * second with the first one's derivative (simplified Newton), without a
- * branch, so the wheelsets' chains overlap in the processor; a wheelset
+ * second with the first one's derivative (simplified Newton); a wheelset
  * whose second step is still above the tolerance (a correction after
  * which the error is below 1e-6 of the static compression, 1e-4 N)
- * iterates on alone.
+ * iterates on alone.  The two steps run over all wheelsets as vectors
+ * (SIMD_LOOP), the creep law in its rolling form (the short series); a
+ * wheelset in real slip, where that form does not hold, is solved again
+ * alone with the general one, from the same start.
  */
-static int
+static VEC_CLONES int
 solve_stiff_range(const struct train *tr, double a, double *y, const double *guess,
     const double *guess_fi, double *fi, size_t k0, size_t k1)
 {
@@ -574,6 +601,8 @@ solve_stiff_range(const struct train *tr, double a, double *y, const double *gue
 	const size_t oom = tr->o_om, ox = tr->o_wx;
 	double *restrict nrm = tr->s_nrm, *restrict sq = tr->s_sq, *restrict d0 = tr->s_d0;
 	double *restrict u = tr->s_u, *restrict du = tr->s_du, *restrict dr = tr->s_dr;
+	double *restrict large = tr->s_large;
+	double nlarge = 0.0;
 	int it;
 
 	/*
@@ -589,22 +618,24 @@ solve_stiff_range(const struct train *tr, double a, double *y, const double *gue
 		    guess[oz + k];
 
 		d0[k] = tr->delta0[k] + eta - y[oz + k] - a * y[ovz + k];      /* A */
-		sq[k] = sqrt(d0[k] > 0.0 ? (dg > 0.0 && dg < d0[k] ? dg : d0[k]) : 0.0);
+		u[k] = d0[k] > 0.0 ? (dg > 0.0 && dg < d0[k] ? dg : d0[k]) : 0.0;
 	}
-	/* Two Newton steps (the second with the first's derivative), one short
-	 * loop each so that the wheelsets overlap in the processor. */
+	/* Two Newton steps, the second with the first's derivative. */
+	SIMD_SUM(nlarge)
 	for (k = k0; k < k1; k++) {
-		double b = a * a * tr->inv_mw[k] * tr->wr.two_ch, x = sq[k];
+		double b = a * a * tr->inv_mw[k] * tr->wr.two_ch, x = sqrt(u[k]), d, x1;
 
-		dr[k] = 1.0 / (2.0 * x + 3.0 * b * x * x + 1e-300);
-		u[k] = d0[k] > 0.0 ? x - (x * x + b * x * x * x - d0[k]) * dr[k] : 0.0;
+		/* (each value computed, then chosen: a select, not a branch) */
+		d = 1.0 / (2.0 * x + 3.0 * b * x * x + 1e-300);
+		x1 = x - (x * x + b * x * x * x - d0[k]) * d;
+		x = d0[k] > 0.0 ? x1 : 0.0;
+		u[k] = x;
+		x1 = -(x * x + b * x * x * x - d0[k]) * d;
+		x1 = d0[k] > 0.0 ? x1 : 0.0;
+		du[k] = x1;
+		nlarge += fabs(x1) < 1e-4 * tr->sqrt_delta0[k] ? 0.0 : 1.0;
 	}
-	for (k = k0; k < k1; k++) {
-		double b = a * a * tr->inv_mw[k] * tr->wr.two_ch, x = u[k];
-
-		du[k] = d0[k] > 0.0 ? -(x * x + b * x * x * x - d0[k]) * dr[k] : 0.0;
-	}
-	for (k = k0; k < k1; k++) {
+	for (k = k0; nlarge != 0.0 && k < k1; k++) {
 		double b = a * a * tr->inv_mw[k] * tr->wr.two_ch, x;
 
 		/* rarely: on until the correction leaves delta within 1e-8*delta0 */
@@ -614,9 +645,12 @@ solve_stiff_range(const struct train *tr, double a, double *y, const double *gue
 			x = u[k] += du[k];
 			du[k] = -(x * x + b * x * x * x - d0[k]) / (2.0 * x + 3.0 * b * x * x + 1e-300);
 		}
-		x = d0[k] > 0.0 ? u[k] + du[k] : 0.0;
-		if (x < 0.0)
-			x = 0.0;
+	}
+	SIMD_LOOP
+	for (k = k0; k < k1; k++) {
+		double x = u[k] + du[k];
+
+		x = d0[k] > 0.0 && x > 0.0 ? x : 0.0;
 		sq[k] = x;
 		nrm[k] = tr->wr.two_ch * x * x * x;
 		fi[ovz + k] = nrm[k] * tr->inv_mw[k];
@@ -625,30 +659,43 @@ solve_stiff_range(const struct train *tr, double a, double *y, const double *gue
 		y[oz + k] += a * fi[oz + k];
 	}
 
-	/* Creep block: the force F, from the previous stage's. */
+	/*
+	 * Creep block: the force F, from the previous stage's; rolling form
+	 * first (LARGE[k] non-zero: off it, or the second step above the
+	 * tolerance).
+	 */
+	nlarge = 0.0;
+	SIMD_SUM(nlarge)
 	for (k = k0; k < k1; k++) {
-		double f = guess_fi[ovx + k] / tr->inv_mw[k];
-		double c = creep_at(tr, k, a, nrm[k], sq[k], y[ovx + k], y[oom + k] * tr->r[k], f,
-		    &dr[k]);
+		double lg = 0.0, uk, duk, drk;
 
-		dr[k] = 1.0 / dr[k];
-		u[k] = f - (f - c) * dr[k];
+		creep_start(tr, k, a, y, guess_fi, &uk, &duk, &drk, 1, &lg);
+		lg += fabs(duk) < 1e-6 * nrm[k] + 1e-9 ? 0.0 : 1.0;
+		u[k] = uk;
+		du[k] = duk;
+		dr[k] = drk;
+		large[k] = lg;
+		nlarge += lg;
 	}
-	for (k = k0; k < k1; k++)
-		du[k] = -(u[k] - creep_at(tr, k, a, nrm[k], sq[k], y[ovx + k],
-		    y[oom + k] * tr->r[k], u[k], NULL)) * dr[k];
-	for (k = k0; k < k1; k++) {
-		double zvx = y[ovx + k], zomr = y[oom + k] * tr->r[k], f, c;
+	for (k = k0; nlarge != 0.0 && k < k1; k++) {
+		double zvx = y[ovx + k], zomr = y[oom + k] * tr->r[k], c;
 
+		if (large[k] == 0.0)
+			continue;
+		creep_start(tr, k, a, y, guess_fi, &u[k], &du[k], &dr[k], 0, NULL);
 		/* rarely: on until the correction is below 1e-6*N (error ~1e-4 N) */
 		for (it = 0; !(fabs(du[k]) < 1e-6 * nrm[k] + 1e-9); it++) {
 			if (it == STIFF_MAXIT)
 				return (int)k + 1;
 			u[k] += du[k];
-			c = creep_at(tr, k, a, nrm[k], sq[k], zvx, zomr, u[k], &dr[k]);
+			c = creep_at(tr, k, a, nrm[k], sq[k], zvx, zomr, u[k], &dr[k], 0, NULL);
 			du[k] = -(u[k] - c) / dr[k];
 		}
-		f = u[k] + du[k];
+	}
+	SIMD_LOOP
+	for (k = k0; k < k1; k++) {
+		double f = u[k] + du[k];
+
 		fi[ovx + k] = f * tr->inv_mw[k];
 		fi[oom + k] = -f * tr->w_r_inv_j[k];
 		y[ovx + k] += a * fi[ovx + k];

@@ -106,7 +106,8 @@ enum train_coupler_mode { TRAIN_COUPLER_COMPRESSION_ONLY = 0, TRAIN_COUPLER_LATC
 	X(double, s_d0, 4)           /* the normal block's A, */ \
 	X(double, s_u, 4)            /* Newton's iterate, */ \
 	X(double, s_du, 4)           /* its correction, */ \
-	X(double, s_dr, 4)           /* the inverse or the derivative of the residual */ \
+	X(double, s_dr, 4)           /* the inverse or the derivative of the residual, */ \
+	X(double, s_large, 4)        /* non-zero: the creep law off its rolling form */ \
 	X(size_t, s_row, 1)           /* rhs scratch: track row of a car in one section, or SIZE_MAX */ \
 	X(double, eq_defl, 1)         /* train_equilibrium scratch: coupler deflections */ \
 	X(double, eq_xb, 1)           /* train_equilibrium scratch: body positions */ \

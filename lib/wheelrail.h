@@ -33,6 +33,9 @@
 #define WHEELRAIL_H
 
 #include <math.h>
+#include <stddef.h>
+
+#include "simd.h"  /* ALWAYS_INLINE: the creep law goes into the solves' vector loops */
 
 struct wheelrail_params {
 	double hertz_c;          /* C_H per wheel, N/m^1.5 */
@@ -47,6 +50,31 @@ struct wheelrail_params {
 	double semi_b_m;         /* b at Q_ref */
 	double q_ref_n;          /* wheel load of a_ref, b_ref */
 };
+
+/*
+ * Below these arguments the creep law uses short series (exact to the last
+ * bit or so) instead of the general atan and exp: always while rolling.
+ */
+#define WHEELRAIL_ATAN_SMALL 0.03
+#define WHEELRAIL_EXP_SMALL 1e-3
+
+/* atan(x) for |x| < WHEELRAIL_ATAN_SMALL (the creep law while rolling):
+ * the Taylor series to x^9, truncation x^10/11 < 5.4e-17 relative. */
+static ALWAYS_INLINE double
+wheelrail_atan_small(double x)
+{
+	double z = x * x;
+
+	return x * (1.0 - z * (1.0 / 3.0 - z * (1.0 / 5.0 - z * (1.0 / 7.0 - z * (1.0 / 9.0)))));
+}
+
+/* exp(-x) for 0 <= x < WHEELRAIL_EXP_SMALL: the Taylor polynomial to x^4,
+ * exact to 1e-16. */
+static ALWAYS_INLINE double
+wheelrail_expm_small(double x)
+{
+	return 1.0 - x * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0))));
+}
 
 /*
  * atan(x), Cephes (S. L. Moshier, Cephes Math Library, atan.c): reduction
@@ -65,12 +93,8 @@ wheelrail_atan(double x)
 	    4.853903996359136964868e2, 1.945506571482613964425e2 };
 	double t = fabs(x), y = 0.0, z, w;
 
-	/* Small arguments (the creep law while rolling): the Taylor series to
-	 * x^9, truncation x^10/11 < 5.4e-17 relative below 0.03. */
-	if (t < 0.03) {
-		z = x * x;
-		return x * (1.0 - z * (1.0 / 3.0 - z * (1.0 / 5.0 - z * (1.0 / 7.0 - z * (1.0 / 9.0)))));
-	}
+	if (t < WHEELRAIL_ATAN_SMALL)
+		return wheelrail_atan_small(x);
 	if (t > 2.41421356237309504880) {
 		y = M_PI_2;
 		t = -1.0 / t;
@@ -118,26 +142,42 @@ wheelrail_normal(const struct wheelrail_coef *c, double delta_m, double *sqrt_de
  * The total over both wheels is 2*F = sign(s)*(2*N*mu/pi)*(...) with N = 2*Q.
  * N = 0 gives F = 0 (the 1e-300 keeps eps finite for delta = 0).
  */
+/*
+ * The creep force of wheelrail_creep.  SMALL (a constant where it is
+ * inlined) = 1 uses the short series for exp and atan whatever the slip
+ * and adds 1 to *LARGE when the general functions would have been taken
+ * (the value is then not the creep force): the form the wheelsets' stage
+ * solves evaluate many wheelsets at once in (lib/train.c), the same
+ * operations, so the same bits, as SMALL = 0 wherever *LARGE stays 0.
+ */
+static ALWAYS_INLINE double
+wheelrail_creep_core(const struct wheelrail_coef *c, double n_N, double sqrt_delta,
+    double v_mps, double omega_r_mps, int small, double *large)
+{
+	double slip = omega_r_mps - v_mps;          /* slip velocity, m/s */
+	double w = fabs(slip);
+	double bw = c->mu_b * w;
+	/* exp(-B*w): below 1e-3 (always while rolling, creepage < 5e-5) the
+	 * Taylor polynomial; exp only in real slip. */
+	double ex = small || bw < WHEELRAIL_EXP_SMALL ? wheelrail_expm_small(bw) : exp(-bw);
+	double mu = c->mu0 * ((1.0 - c->mu_a) * ex + c->mu_a);
+	/* eps = K*|s|/(mu*sqrt(delta)), |s| = w/v: one division */
+	double eps = c->eps_k * w / (v_mps * mu * sqrt_delta + 1e-300);
+	double kae = c->ka * eps, kse = c->ks * eps;
+	double g = kae / (1.0 + kae * kae) +
+	    (small ? wheelrail_atan_small(kse) : wheelrail_atan(kse));
+	double f = c->two_over_pi * n_N * mu * g;
+
+	if (small)
+		*large += bw < WHEELRAIL_EXP_SMALL && fabs(kse) < WHEELRAIL_ATAN_SMALL ? 0.0 : 1.0;
+	return copysign(f, slip);
+}
+
 static inline double
 wheelrail_creep(const struct wheelrail_coef *c, double n_N, double sqrt_delta,
     double v_mps, double omega_r_mps)
 {
-	double slip = omega_r_mps - v_mps;          /* slip velocity, m/s */
-	double w = fabs(slip);
-
-	double bw = c->mu_b * w;
-	/* exp(-B*w): below 1e-3 (always while rolling, creepage < 5e-5) the
-	 * Taylor polynomial to x^4 is exact to 1e-16; exp only in real slip. */
-	double ex = bw < 1e-3 ?
-	    1.0 - bw * (1.0 - bw * (0.5 - bw * (1.0 / 6.0 - bw * (1.0 / 24.0)))) : exp(-bw);
-	double mu = c->mu0 * ((1.0 - c->mu_a) * ex + c->mu_a);
-	/* eps = K*|s|/(mu*sqrt(delta)), |s| = w/v: one division */
-	double eps = c->eps_k * w / (v_mps * mu * sqrt_delta + 1e-300);
-	double kae = c->ka * eps;
-	double g = kae / (1.0 + kae * kae) + wheelrail_atan(c->ks * eps);
-	double f = c->two_over_pi * n_N * mu * g;
-
-	return copysign(f, slip);
+	return wheelrail_creep_core(c, n_N, sqrt_delta, v_mps, omega_r_mps, 0, NULL);
 }
 
 /*
@@ -152,30 +192,40 @@ wheelrail_creep(const struct wheelrail_coef *c, double n_N, double sqrt_delta,
  *     g'(eps) = kA*(1 - (kA*eps)^2)/(1 + (kA*eps)^2)^2 + kS/(1 + (kS*eps)^2)
  *     dF/d(omega*r) = df/dw,   dF/dv = -df/dw - sign(u)*(2/pi)*N*mu*g'*eps/v
  */
-static inline double
-wheelrail_creep_jac(const struct wheelrail_coef *c, double n_N, double sqrt_delta,
-    double v_mps, double omega_r_mps, double *df_domr, double *df_dv)
+static ALWAYS_INLINE double
+wheelrail_creep_jac_core(const struct wheelrail_coef *c, double n_N, double sqrt_delta,
+    double v_mps, double omega_r_mps, double *df_domr, double *df_dv, int small, double *large)
 {
 	double slip = omega_r_mps - v_mps;
 	double w = fabs(slip);
 	double bw = c->mu_b * w;
-	double ex = bw < 1e-3 ?
-	    1.0 - bw * (1.0 - bw * (0.5 - bw * (1.0 / 6.0 - bw * (1.0 / 24.0)))) : exp(-bw);
+	double ex = small || bw < WHEELRAIL_EXP_SMALL ? wheelrail_expm_small(bw) : exp(-bw);
 	double mu = c->mu0 * ((1.0 - c->mu_a) * ex + c->mu_a);
 	double dmu = -c->mu0 * (1.0 - c->mu_a) * c->mu_b * ex;
 	double inv = 1.0 / (v_mps * mu * sqrt_delta + 1e-300);
 	double eps = c->eps_k * w * inv;
 	double kae = c->ka * eps, kse = c->ks * eps;
 	double q = 1.0 / (1.0 + kae * kae);
-	double g = kae * q + wheelrail_atan(kse);
+	double g = kae * q + (small ? wheelrail_atan_small(kse) : wheelrail_atan(kse));
 	double dg = c->ka * (1.0 - kae * kae) * q * q + c->ks / (1.0 + kse * kse);
 	double deps = c->eps_k * inv * (1.0 - w * dmu / mu);
 	double nn = c->two_over_pi * n_N;
 	double dfdw = nn * (dmu * g + mu * dg * deps);
 
+	if (small)
+		*large += bw < WHEELRAIL_EXP_SMALL && fabs(kse) < WHEELRAIL_ATAN_SMALL ? 0.0 : 1.0;
 	*df_domr = dfdw;
 	*df_dv = -dfdw - copysign(nn * mu * dg * eps / v_mps, slip);
 	return copysign(nn * mu * g, slip);
+}
+
+/* wheelrail_creep_jac with SMALL = 0 (see wheelrail_creep_core). */
+static inline double
+wheelrail_creep_jac(const struct wheelrail_coef *c, double n_N, double sqrt_delta,
+    double v_mps, double omega_r_mps, double *df_domr, double *df_dv)
+{
+	return wheelrail_creep_jac_core(c, n_N, sqrt_delta, v_mps, omega_r_mps, df_domr, df_dv,
+	    0, NULL);
 }
 
 /* The creepage s with wheelset creep force F_N at normal force N_N, speed V (Newton). */
