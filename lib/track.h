@@ -57,6 +57,9 @@ track_row(const struct track *t, double x_m)
 	r = t->cell_row[c];
 	while (r + 2 < t->n && t->x_m[r + 1] <= x_m)
 		r++;
+	/* the cell's start and P round apart: x_m[r] <= X_M exactly too */
+	while (r > 0 && t->x_m[r] > x_m)
+		r--;
 	return r;
 }
 

@@ -255,8 +255,162 @@ wheelset_contact(const struct train *tr, size_t k, double x, double z, double vx
 }
 
 /*
+ * Gravity on the bodies of cars [C0, C1) into the scratch arrays: weight
+ * times the sine and the cosine of the slope (s_gbx, s_gbz; s_gfx, s_gfz
+ * per frame; s_gwx, s_gwz per wheelset) and the body's curving resistance
+ * m*g*r_c (s_gcw).  A car whose rear and front wheelsets lie in one track
+ * section has all seven bodies in it (one look-up for all, kept in s_row
+ * as row + 1); a car on a section boundary looks every body up.  The
+ * train moves less than a metre a step, so a car still inside the kept
+ * section (three compares) keeps its values: the same rows, so the same
+ * bits, as looked up afresh (track_row is exact on the section bounds).
+ */
+static ALWAYS_INLINE void
+car_gravity(const struct train *tr, const double *y, size_t c0, size_t c1)
+{
+	const struct track *trk = tr->track;
+	const double *bx = y + tr->o_bx, *fx = y + tr->o_fx, *wx = y + tr->o_wx;
+	const double g = tr->g;
+	size_t i;
+	int k;
+
+	for (i = c0; i < c1; i++) {
+		double xr = wx[4 * i + 3], xf = wx[4 * i], wb = g * tr->mb[i], wf = g * tr->mf[i];
+		size_t r = tr->s_row[i], rb, rf[2], rw[4];
+
+		if (r != 0 && trk->x_m[r - 1] <= xr && xr < trk->x_m[r] && xf < trk->x_m[r])
+			continue;
+		r = track_row(trk, xr);
+		tr->s_row[i] = trk->x_m[r + 1] > xf ? r + 1 : 0;
+		rb = tr->s_row[i] ? r : track_row(trk, bx[i]);
+		for (k = 0; k < 2; k++)
+			rf[k] = tr->s_row[i] ? r : track_row(trk, fx[2 * i + (size_t)k]);
+		for (k = 0; k < 4; k++)
+			rw[k] = tr->s_row[i] ? r : track_row(trk, wx[4 * i + (size_t)k]);
+		tr->s_gbx[i] = wb * trk->sin_slope[rb];
+		tr->s_gbz[i] = wb * trk->cos_slope[rb];
+		tr->s_gcw[i] = tr->m_car[i] * g * trk->curve_per_weight[rb];
+		for (k = 0; k < 2; k++) {
+			tr->s_gfx[2 * i + (size_t)k] = wf * trk->sin_slope[rf[k]];
+			tr->s_gfz[2 * i + (size_t)k] = wf * trk->cos_slope[rf[k]];
+		}
+		for (k = 0; k < 4; k++) {
+			size_t w = 4 * i + (size_t)k;
+
+			tr->s_gwx[w] = tr->w_weight[w] * trk->sin_slope[rw[k]];
+			tr->s_gwz[w] = tr->w_weight[w] * trk->cos_slope[rw[k]];
+		}
+	}
+}
+
+/* Position and velocity of a car body or a bogie frame. */
+struct body_dof {
+	double x, z, th, vx, vz, vth;
+};
+
+/* Body or frame J, its x at offset OX of Y (z and theta at OZ, OTH). */
+static ALWAYS_INLINE struct body_dof
+body_dof_at(const struct train *tr, const double *y, size_t ox, size_t oz, size_t oth, size_t j)
+{
+	const double *v = y + tr->o_v;
+	struct body_dof d = { y[ox + j], y[oz + j], y[oth + j], v[ox + j], v[oz + j], v[oth + j] };
+
+	return d;
+}
+
+/*
+ * Wheelset W of frame F of car I, at +-half wheelbase (SL = 1 leading,
+ * -1 trailing): its primary suspension adds to the frame's forces and
+ * moment, and takes the wheelset from its force so far (A, contact and
+ * gravity) to its acceleration.
+ */
+static ALWAYS_INLINE void
+car_axle(const struct train *tr, const double *y, double *a, size_t i, size_t w,
+    const struct body_dof *f, double sl, double *ffx, double *ffz, double *mf)
+{
+	const double *v = y + tr->o_v;
+	double bw = tr->half_wheelbase[i], hp_f = tr->h_prim_f[i];
+	double dz = y[tr->o_wz + w] - (f->z + sl * bw * f->th);
+	double ddz = v[tr->o_wz + w] - (f->vz + sl * bw * f->vth);
+	double fpz = tr->pp[i] + tr->kpz[i] * dz + tr->cpz[i] * ddz;
+	double e = y[tr->o_wx + w] - (f->x - hp_f * f->th) - sl * bw;
+	double de = v[tr->o_wx + w] - (f->vx - hp_f * f->vth);
+	double fpx = tr->kpx[i] * e + tr->cpx[i] * de;
+
+	*ffz += fpz;
+	*ffx += fpx;
+	*mf += sl * bw * fpz - hp_f * fpx;
+	a[tr->o_wz + w] = (a[tr->o_wz + w] - fpz) * tr->inv_mw[w];
+	a[tr->o_wx + w] = (a[tr->o_wx + w] - fpx) * tr->inv_mw[w];
+}
+
+/*
+ * Frame J (0 front, 1 rear) of car I with body B: the secondary
+ * suspension at +-half spacing adds to the body's forces and moment; the
+ * frame's gravity and two primaries give its accelerations.
+ */
+static ALWAYS_INLINE void
+car_frame(const struct train *tr, const double *y, double *a, size_t i, size_t j,
+    const struct body_dof *b, double *fbx, double *fbz, double *mb)
+{
+	size_t f = 2 * i + j;
+	struct body_dof fr = body_dof_at(tr, y, tr->o_fx, tr->o_fz, tr->o_fth, f);
+	double s = j == 0 ? 1.0 : -1.0, as = tr->half_spacing[i];
+	double hs_b = tr->h_sec_b[i], hs_f = tr->h_sec_f[i];
+	/* Secondary vertical: frame centre to the body at +-half spacing. */
+	double dz = fr.z - (b->z + s * as * b->th);
+	double ddz = fr.vz - (b->vz + s * as * b->vth);
+	double fsz = tr->ps[i] + tr->ksz[i] * dz + tr->csz[i] * ddz;
+	/* Secondary longitudinal at its height on both bodies. */
+	double e = (fr.x - hs_f * fr.th) - (b->x - hs_b * b->th) - s * as;
+	double de = (fr.vx - hs_f * fr.vth) - (b->vx - hs_b * b->vth);
+	double fsx = tr->ksx[i] * e + tr->csx[i] * de;
+	double ffx, ffz, mf;
+
+	*fbz += fsz;
+	*fbx += fsx;
+	*mb += s * as * fsz - hs_b * fsx;
+	ffx = -fsx - tr->s_gfx[f];
+	ffz = -fsz - tr->s_gfz[f];
+	mf = hs_f * fsx;
+	car_axle(tr, y, a, i, 2 * f, &fr, 1.0, &ffx, &ffz, &mf);
+	car_axle(tr, y, a, i, 2 * f + 1, &fr, -1.0, &ffx, &ffz, &mf);
+	a[tr->o_fx + f] = ffx * tr->f_inv_m[f];
+	a[tr->o_fz + f] = ffz * tr->f_inv_m[f];
+	a[tr->o_fth + f] = mf * tr->f_inv_i[f];
+}
+
+/*
+ * The suspensions of cars [C0, C1): the bodies' forces and moments
+ * (accelerations after the couplers, rhs_2d), the frames' and wheelsets'
+ * accelerations.  One car a lane: the loop runs over vectors of cars.
+ */
+static ALWAYS_INLINE void
+car_suspensions(const struct train *tr, const double *y, double *dydt, size_t c0, size_t c1)
+{
+	const struct resistance_params res = tr->res;
+	double *a = dydt + tr->o_v;     /* forces in, accelerations out */
+	size_t i;
+
+	SIMD_LOOP
+	for (i = c0; i < c1; i++) {
+		struct body_dof b = body_dof_at(tr, y, tr->o_bx, tr->o_bz, tr->o_bth, i);
+		/* Body: gravity, running and curving resistance (on the body). */
+		double fbx = -tr->s_gbx[i] - resistance_running_N(&res, tr->m_car[i], tr->aero[i], b.vx) -
+		    tr->s_gcw[i];
+		double fbz = -tr->s_gbz[i], mb = 0.0;
+
+		car_frame(tr, y, a, i, 0, &b, &fbx, &fbz, &mb);
+		car_frame(tr, y, a, i, 1, &b, &fbx, &fbz, &mb);
+		a[tr->o_bx + i] = fbx;
+		a[tr->o_bz + i] = fbz;
+		a[tr->o_bth + i] = mb;
+	}
+}
+
+/*
  * The car-local part of the 2D right-hand side for cars [C0, C1): their
- * applied T/B forces, track rows, wheel-rail contacts, suspensions, and
+ * applied T/B forces, gravity, wheel-rail contacts, suspensions, and
  * the frames' and wheelsets' accelerations; independent from car to car,
  * so any split of the cars over threads gives the same bits.
  */
@@ -264,35 +418,17 @@ static VEC_CLONES void
 rhs_2d_cars(const struct train *tr, const double *y, double *dydt, double *fi,
     enum rhs_part part, size_t c0, size_t c1)
 {
-	const struct track *trk = tr->track;
-	const double g = tr->g;
-	const double *q = y, *v = y + tr->o_v;
-	const double *restrict bx = q + tr->o_bx, *restrict bz = q + tr->o_bz, *restrict bth = q + tr->o_bth;
-	const double *restrict fx = q + tr->o_fx, *restrict fz = q + tr->o_fz, *restrict fth = q + tr->o_fth;
-	const double *restrict wx = q + tr->o_wx, *restrict wz = q + tr->o_wz;
-	const double *restrict vbx = v + tr->o_bx, *restrict vbz = v + tr->o_bz, *restrict vbth = v + tr->o_bth;
-	const double *restrict vfx = v + tr->o_fx, *restrict vfz = v + tr->o_fz, *restrict vfth = v + tr->o_fth;
-	const double *restrict vwx = v + tr->o_wx, *restrict vwz = v + tr->o_wz;
+	const double *restrict wx = y + tr->o_wx, *restrict wz = y + tr->o_wz;
+	const double *restrict vwx = y + tr->o_v + tr->o_wx, *restrict vwz = y + tr->o_v + tr->o_wz;
 	const double *restrict om = y + tr->o_om;
-	double *restrict a = dydt + tr->o_v;     /* forces first, accelerations at the end */
-	double *restrict Fbx = a + tr->o_bx, *restrict Fbz = a + tr->o_bz, *restrict Mb = a + tr->o_bth;
-	double *restrict Ffx = a + tr->o_fx, *restrict Ffz = a + tr->o_fz, *restrict Mf = a + tr->o_fth;
+	const double *restrict gwx = tr->s_gwx, *restrict gwz = tr->s_gwz;
+	double *restrict a = dydt + tr->o_v;
 	double *restrict Fwx = a + tr->o_wx, *restrict Fwz = a + tr->o_wz, *restrict dom = dydt + tr->o_om;
-	double *tb = tr->s_tb_car;
-	size_t *restrict row = tr->s_row;
+	const double *restrict tb = tr->s_tb_car;
 	size_t i, k;
 
-	train_tb_range(tr, y, tb, (int)c0, (int)c1);
-	/*
-	 * Track rows: a car whose rear and front wheelsets lie in one track
-	 * section has all seven bodies in it (one look-up for all); a car on a
-	 * section boundary looks every body up.  Exact either way.
-	 */
-	for (i = c0; i < c1; i++) {
-		size_t r0 = track_row(trk, wx[4 * i + 3]);
-
-		row[i] = trk->x_m[r0 + 1] > wx[4 * i] ? r0 : SIZE_MAX;
-	}
+	train_tb_range(tr, y, tr->s_tb_car, (int)c0, (int)c1);
+	car_gravity(tr, y, c0, c1);
 
 	/*
 	 * Wheel-rail contact, one wheelset at a time (branch-free): Hertz
@@ -301,25 +437,27 @@ rhs_2d_cars(const struct train *tr, const double *y, double *dydt, double *fi,
 	 */
 	if (part == RHS_TOTAL) {
 		for (k = 4 * c0; k < 4 * c1; k++) {
-			size_t rw = row[k >> 2] != SIZE_MAX ? row[k >> 2] : track_row(trk, wx[k]);
 			double sq, nrm, fc = wheelset_contact(tr, k, wx[k], wz[k], vwx[k], om[k],
 			    &nrm, &sq);
-			double w = tr->w_weight[k];
 
-			Fwx[k] = fc - w * trk->sin_slope[rw];
-			Fwz[k] = nrm - w * trk->cos_slope[rw];
+			Fwx[k] = fc - gwx[k];
+			Fwz[k] = nrm - gwz[k];
 			dom[k] = (0.25 * tb[k >> 2] - fc) * tr->w_r_inv_j[k];   /* (T - r*F)/J, T = F_car*r/4 */
 		}
 	} else {
 		/* fE: gravity and the motor torque; fI: the contact (and z_w' = v_zw). */
+		SIMD_LOOP
 		for (k = 4 * c0; k < 4 * c1; k++) {
-			size_t rw = row[k >> 2] != SIZE_MAX ? row[k >> 2] : track_row(trk, wx[k]);
-			double w = tr->w_weight[k];
-
 			dydt[tr->o_wz + k] = 0.0;
-			Fwx[k] = -w * trk->sin_slope[rw];
-			Fwz[k] = -w * trk->cos_slope[rw];
-			dom[k] = 0.25 * tb[k >> 2] * tr->w_r_inv_j[k];
+			Fwx[k] = -gwx[k];
+			Fwz[k] = -gwz[k];
+		}
+		SIMD_LOOP
+		for (i = c0; i < c1; i++) {
+			double t = 0.25 * tb[i];
+
+			for (k = 4 * i; k < 4 * i + 4; k++)
+				dom[k] = t * tr->w_r_inv_j[k];
 		}
 		if (part == RHS_SPLIT)
 			for (k = 4 * c0; k < 4 * c1; k++) {
@@ -332,90 +470,7 @@ rhs_2d_cars(const struct train *tr, const double *y, double *dydt, double *fi,
 				fi[tr->o_om + k] = -fc * tr->w_r_inv_j[k];
 			}
 	}
-
-	for (i = c0; i < c1; i++) {
-		size_t rb = row[i] != SIZE_MAX ? row[i] : track_row(trk, bx[i]);
-		double hs_b = tr->h_sec_b[i], hs_f = tr->h_sec_f[i], hp_f = tr->h_prim_f[i];
-		double as = tr->half_spacing[i], bw = tr->half_wheelbase[i];
-		const double ps = tr->ps[i], ksz = tr->ksz[i], csz = tr->csz[i];
-		const double ksx = tr->ksx[i], csx = tr->csx[i];
-		const double pp = tr->pp[i], kpz = tr->kpz[i], cpz = tr->cpz[i];
-		const double kpx = tr->kpx[i], cpx = tr->cpx[i];
-		const double xb = bx[i], zb = bz[i], thb = bth[i];
-		const double vxb = vbx[i], vzb = vbz[i], vthb = vbth[i];
-		double wb = g * tr->mb[i], wf = g * tr->mf[i];
-		double fbx, fbz, mb = 0.0;
-		int j, l;
-
-		/* Body: gravity, running and curving resistance (on the body). */
-		fbx = car_net_force_N(tr, (int)i, -wb * trk->sin_slope[rb], vxb,
-		    trk->curve_per_weight[rb]);
-		fbz = -wb * trk->cos_slope[rb];
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC unroll 2
-#endif
-		for (j = 0; j < 2; j++) {
-			size_t f = 2 * i + (size_t)j;
-			size_t rf = row[i] != SIZE_MAX ? row[i] : track_row(trk, fx[f]);
-			double s = j == 0 ? 1.0 : -1.0;
-			double dz, ddz, e, de, fsz, fsx, ffx, ffz, mf;
-
-			/* Secondary vertical: frame centre to the body at +-half spacing. */
-			const double xf = fx[f], zf = fz[f], thf = fth[f];
-			const double vxf = vfx[f], vzf = vfz[f], vthf = vfth[f];
-
-			dz = zf - (zb + s * as * thb);
-			ddz = vzf - (vzb + s * as * vthb);
-			fsz = ps + ksz * dz + csz * ddz;
-			/* Secondary longitudinal at its height on both bodies. */
-			e = (xf - hs_f * thf) - (xb - hs_b * thb) - s * as;
-			de = (vxf - hs_f * vthf) - (vxb - hs_b * vthb);
-			fsx = ksx * e + csx * de;
-			fbz += fsz;
-			fbx += fsx;
-			mb += s * as * fsz - hs_b * fsx;
-			ffx = -fsx - wf * trk->sin_slope[rf];
-			ffz = -fsz - wf * trk->cos_slope[rf];
-			mf = hs_f * fsx;
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC unroll 2
-#endif
-			for (l = 0; l < 2; l++) {
-				size_t w = 2 * f + (size_t)l;
-				double sl = l == 0 ? 1.0 : -1.0;
-				double fpz, fpx;
-
-				/* Primary vertical and longitudinal, axle to frame at +-half wheelbase. */
-				dz = wz[w] - (zf + sl * bw * thf);
-				ddz = vwz[w] - (vzf + sl * bw * vthf);
-				fpz = pp + kpz * dz + cpz * ddz;
-				e = wx[w] - (xf - hp_f * thf) - sl * bw;
-				de = vwx[w] - (vxf - hp_f * vthf);
-				fpx = kpx * e + cpx * de;
-				ffz += fpz;
-				ffx += fpx;
-				mf += sl * bw * fpz - hp_f * fpx;
-				Fwz[w] -= fpz;
-				Fwx[w] -= fpx;
-			}
-			Ffx[f] = ffx;
-			Ffz[f] = ffz;
-			Mf[f] = mf;
-		}
-		Fbx[i] = fbx;
-		Fbz[i] = fbz;
-		Mb[i] = mb;
-	}
-
-	for (i = 2 * c0; i < 2 * c1; i++) {
-		Ffx[i] *= tr->f_inv_m[i];
-		Ffz[i] *= tr->f_inv_m[i];
-		Mf[i] *= tr->f_inv_i[i];
-	}
-	for (k = 4 * c0; k < 4 * c1; k++) {
-		Fwx[k] *= tr->inv_mw[k];
-		Fwz[k] *= tr->inv_mw[k];
-	}
+	car_suspensions(tr, y, dydt, c0, c1);
 }
 
 static int

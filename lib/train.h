@@ -108,7 +108,14 @@ enum train_coupler_mode { TRAIN_COUPLER_COMPRESSION_ONLY = 0, TRAIN_COUPLER_LATC
 	X(double, s_du, 4)           /* its correction, */ \
 	X(double, s_dr, 4)           /* the inverse or the derivative of the residual, */ \
 	X(double, s_large, 4)        /* non-zero: the creep law off its rolling form */ \
-	X(size_t, s_row, 1)           /* rhs scratch: track row of a car in one section, or SIZE_MAX */ \
+	X(size_t, s_row, 1)           /* rhs scratch: 1 + track row of a car in one section, or 0 */ \
+	X(double, s_gbx, 1)           /* rhs scratch: weight*sin, weight*cos of the slope */ \
+	X(double, s_gbz, 1)           /* per body, frame, wheelset (kept while the car */ \
+	X(double, s_gfx, 2)           /* stays in one section), and m*g*r_c of the car */ \
+	X(double, s_gfz, 2) \
+	X(double, s_gwx, 4) \
+	X(double, s_gwz, 4) \
+	X(double, s_gcw, 1) \
 	X(double, eq_defl, 1)         /* train_equilibrium scratch: coupler deflections */ \
 	X(double, eq_xb, 1)           /* train_equilibrium scratch: body positions */ \
 	X(double, eq_acc, 1)          /* train_equilibrium scratch: car accelerations */
