@@ -239,19 +239,54 @@ rhs_lumped(const struct train *tr, const double *y, double *dydt)
 enum rhs_part { RHS_TOTAL, RHS_SPLIT, RHS_EXPLICIT };
 
 /*
- * Wheel-rail contact of wheelset K at position X, height Z, speed VX,
- * spin OM: Hertz normal force (*NRM, sqrt of the compression *SQ) and the
- * Polach creep force (returned).
+ * Wheel-rail contact of wheelset K at compression DELTA (without the
+ * Hertz preload's reference: delta0 + eta - z), speed VX, spin OM: Hertz
+ * normal force (*NRM) and the Polach creep force (returned).  SMALL,
+ * LARGE: as in wheelrail_creep_core.
  */
-static inline double
-wheelset_contact(const struct train *tr, size_t k, double x, double z, double vx, double om,
-    double *nrm, double *sq)
+static ALWAYS_INLINE double
+wheelset_contact(const struct train *tr, size_t k, double delta, double vx, double om,
+    double *nrm, int small, double *large)
 {
-	double eta = irregularity_at_unchecked(tr->irr, x);
-	double vden = vx > TRAIN_VMIN_MPS ? vx : TRAIN_VMIN_MPS;
+	double vden = vx > TRAIN_VMIN_MPS ? vx : TRAIN_VMIN_MPS, sq;
 
-	*nrm = wheelrail_normal(&tr->wr, tr->delta0[k] + eta - z, sq);
-	return wheelrail_creep(&tr->wr, *nrm, *sq, vden, om * tr->r[k]);
+	*nrm = wheelrail_normal(&tr->wr, delta, &sq);
+	return wheelrail_creep_core(&tr->wr, *nrm, sq, vden, om * tr->r[k], small, large);
+}
+
+/*
+ * The contacts of wheelsets [K0, K1) into the scratch arrays: normal
+ * force s_cn, creep force s_cf.  The irregularity's look-up one at a time
+ * (a table index), then the forces over all wheelsets as vectors in the
+ * creep law's rolling form; a wheelset in real slip, where that form does
+ * not hold, again alone with the general one: the same bits as one at a
+ * time.
+ */
+static ALWAYS_INLINE void
+wheelset_contacts(const struct train *tr, const double *y, size_t k0, size_t k1)
+{
+	const double *restrict wx = y + tr->o_wx, *restrict wz = y + tr->o_wz;
+	const double *restrict vwx = y + tr->o_v + tr->o_wx, *restrict om = y + tr->o_om;
+	double *restrict nrm = tr->s_cn, *restrict fc = tr->s_cf, *restrict large = tr->s_cl;
+	double nlarge = 0.0;
+	size_t k;
+
+	for (k = k0; k < k1; k++)
+		nrm[k] = tr->delta0[k] + irregularity_at_unchecked(tr->irr, wx[k]) - wz[k];
+	SIMD_SUM(nlarge)
+	for (k = k0; k < k1; k++) {
+		double lg = 0.0, n;
+
+		fc[k] = wheelset_contact(tr, k, nrm[k], vwx[k], om[k], &n, 1, &lg);
+		nrm[k] = n;
+		large[k] = lg;
+		nlarge += lg;
+	}
+	for (k = k0; nlarge != 0.0 && k < k1; k++)
+		if (large[k] != 0.0)
+			fc[k] = wheelset_contact(tr, k, tr->delta0[k] +
+			    irregularity_at_unchecked(tr->irr, wx[k]) - wz[k], vwx[k], om[k],
+			    &nrm[k], 0, NULL);
 }
 
 /*
@@ -418,10 +453,10 @@ static VEC_CLONES void
 rhs_2d_cars(const struct train *tr, const double *y, double *dydt, double *fi,
     enum rhs_part part, size_t c0, size_t c1)
 {
-	const double *restrict wx = y + tr->o_wx, *restrict wz = y + tr->o_wz;
-	const double *restrict vwx = y + tr->o_v + tr->o_wx, *restrict vwz = y + tr->o_v + tr->o_wz;
-	const double *restrict om = y + tr->o_om;
+	const double *restrict vwz = y + tr->o_v + tr->o_wz;
 	const double *restrict gwx = tr->s_gwx, *restrict gwz = tr->s_gwz;
+	const double *restrict nrm = tr->s_cn, *restrict fc = tr->s_cf;
+	double *restrict tq = tr->s_tq;
 	double *restrict a = dydt + tr->o_v;
 	double *restrict Fwx = a + tr->o_wx, *restrict Fwz = a + tr->o_wz, *restrict dom = dydt + tr->o_om;
 	const double *restrict tb = tr->s_tb_car;
@@ -435,14 +470,24 @@ rhs_2d_cars(const struct train *tr, const double *y, double *dydt, double *fi,
 	 * normal force, Polach creep force, spin J*omega' = T - r*F_x with the
 	 * car's T/B force shared by its four axles (T = F_car*r/4).
 	 */
-	if (part == RHS_TOTAL) {
-		for (k = 4 * c0; k < 4 * c1; k++) {
-			double sq, nrm, fc = wheelset_contact(tr, k, wx[k], wz[k], vwx[k], om[k],
-			    &nrm, &sq);
+	if (part != RHS_EXPLICIT)
+		wheelset_contacts(tr, y, 4 * c0, 4 * c1);
+	/* each axle's share of the car's T/B force */
+	SIMD_LOOP
+	for (i = c0; i < c1; i++) {
+		double t = 0.25 * tb[i];
 
-			Fwx[k] = fc - gwx[k];
-			Fwz[k] = nrm - gwz[k];
-			dom[k] = (0.25 * tb[k >> 2] - fc) * tr->w_r_inv_j[k];   /* (T - r*F)/J, T = F_car*r/4 */
+		tq[4 * i] = t;
+		tq[4 * i + 1] = t;
+		tq[4 * i + 2] = t;
+		tq[4 * i + 3] = t;
+	}
+	if (part == RHS_TOTAL) {
+		SIMD_LOOP
+		for (k = 4 * c0; k < 4 * c1; k++) {
+			Fwx[k] = fc[k] - gwx[k];
+			Fwz[k] = nrm[k] - gwz[k];
+			dom[k] = (tq[k] - fc[k]) * tr->w_r_inv_j[k];   /* (T - r*F)/J, T = F_car*r/4 */
 		}
 	} else {
 		/* fE: gravity and the motor torque; fI: the contact (and z_w' = v_zw). */
@@ -451,24 +496,17 @@ rhs_2d_cars(const struct train *tr, const double *y, double *dydt, double *fi,
 			dydt[tr->o_wz + k] = 0.0;
 			Fwx[k] = -gwx[k];
 			Fwz[k] = -gwz[k];
+			dom[k] = tq[k] * tr->w_r_inv_j[k];
 		}
-		SIMD_LOOP
-		for (i = c0; i < c1; i++) {
-			double t = 0.25 * tb[i];
-
-			for (k = 4 * i; k < 4 * i + 4; k++)
-				dom[k] = t * tr->w_r_inv_j[k];
-		}
-		if (part == RHS_SPLIT)
+		if (part == RHS_SPLIT) {
+			SIMD_LOOP
 			for (k = 4 * c0; k < 4 * c1; k++) {
-				double sq, nrm, fc = wheelset_contact(tr, k, wx[k], wz[k], vwx[k],
-				    om[k], &nrm, &sq);
-
 				fi[tr->o_wz + k] = vwz[k];
-				fi[tr->o_v + tr->o_wz + k] = nrm * tr->inv_mw[k];
-				fi[tr->o_v + tr->o_wx + k] = fc * tr->inv_mw[k];
-				fi[tr->o_om + k] = -fc * tr->w_r_inv_j[k];
+				fi[tr->o_v + tr->o_wz + k] = nrm[k] * tr->inv_mw[k];
+				fi[tr->o_v + tr->o_wx + k] = fc[k] * tr->inv_mw[k];
+				fi[tr->o_om + k] = -fc[k] * tr->w_r_inv_j[k];
 			}
+		}
 	}
 	car_suspensions(tr, y, dydt, c0, c1);
 }
