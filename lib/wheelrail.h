@@ -57,6 +57,10 @@ struct wheelrail_params {
  */
 #define WHEELRAIL_ATAN_SMALL 0.03
 #define WHEELRAIL_EXP_SMALL 1e-3
+/* Added to v*mu*sqrt(delta) so that no contact (delta = 0) divides by a
+ * number, not zero: eps is then finite and F = 0 exactly (N = 0).  Its
+ * cube is still a normal double (the creep law's one division). */
+#define WHEELRAIL_TINY 1e-100
 
 /* atan(x) for |x| < WHEELRAIL_ATAN_SMALL (the creep law while rolling):
  * the Taylor series to x^9, truncation x^10/11 < 5.4e-17 relative. */
@@ -140,7 +144,7 @@ wheelrail_normal(const struct wheelrail_coef *c, double delta_m, double *sqrt_de
  * normal force N_N, sqrt of the compression SQRT_DELTA, wheelset speed
  * V_MPS (> 0) and circumferential speed OMEGA_R_MPS = omega*r.
  * The total over both wheels is 2*F = sign(s)*(2*N*mu/pi)*(...) with N = 2*Q.
- * N = 0 gives F = 0 (the 1e-300 keeps eps finite for delta = 0).
+ * N = 0 gives F = 0 (WHEELRAIL_TINY keeps eps finite for delta = 0).
  */
 /*
  * The creep force of wheelrail_creep.  SMALL (a constant where it is
@@ -161,11 +165,12 @@ wheelrail_creep_core(const struct wheelrail_coef *c, double n_N, double sqrt_del
 	 * Taylor polynomial; exp only in real slip. */
 	double ex = small || bw < WHEELRAIL_EXP_SMALL ? wheelrail_expm_small(bw) : exp(-bw);
 	double mu = c->mu0 * ((1.0 - c->mu_a) * ex + c->mu_a);
-	/* eps = K*|s|/(mu*sqrt(delta)), |s| = w/v: one division */
-	double eps = c->eps_k * w / (v_mps * mu * sqrt_delta + 1e-300);
-	double kae = c->ka * eps, kse = c->ks * eps;
-	double g = kae / (1.0 + kae * kae) +
-	    (small ? wheelrail_atan_small(kse) : wheelrail_atan(kse));
+	/* eps = K*|s|/(mu*sqrt(delta)) = P/D with |s| = w/v, and kA*eps/(1 +
+	 * (kA*eps)^2) = kA*P*D/(D^2 + (kA*P)^2): one division for both. */
+	double d = v_mps * mu * sqrt_delta + WHEELRAIL_TINY, p = c->eps_k * w;
+	double kap = c->ka * p, den = d * d + kap * kap, r = 1.0 / (d * den);
+	double eps = p * den * r, kse = c->ks * eps;
+	double g = kap * d * d * r + (small ? wheelrail_atan_small(kse) : wheelrail_atan(kse));
 	double f = c->two_over_pi * n_N * mu * g;
 
 	if (small)
@@ -202,20 +207,23 @@ wheelrail_creep_jac_core(const struct wheelrail_coef *c, double n_N, double sqrt
 	double ex = small || bw < WHEELRAIL_EXP_SMALL ? wheelrail_expm_small(bw) : exp(-bw);
 	double mu = c->mu0 * ((1.0 - c->mu_a) * ex + c->mu_a);
 	double dmu = -c->mu0 * (1.0 - c->mu_a) * c->mu_b * ex;
-	double inv = 1.0 / (v_mps * mu * sqrt_delta + 1e-300);
+	/* Two divisions: 1/D (D = v*mu*sqrt(delta), so 1/mu = v*sqrt(delta)/D
+	 * and 1/v = mu*sqrt(delta)/D) and 1/((1 + kae^2)*(1 + kse^2)). */
+	double inv = 1.0 / (v_mps * mu * sqrt_delta + WHEELRAIL_TINY);
 	double eps = c->eps_k * w * inv;
 	double kae = c->ka * eps, kse = c->ks * eps;
-	double q = 1.0 / (1.0 + kae * kae);
+	double ea = 1.0 + kae * kae, es = 1.0 + kse * kse, rr = 1.0 / (ea * es);
+	double q = es * rr;
 	double g = kae * q + (small ? wheelrail_atan_small(kse) : wheelrail_atan(kse));
-	double dg = c->ka * (1.0 - kae * kae) * q * q + c->ks / (1.0 + kse * kse);
-	double deps = c->eps_k * inv * (1.0 - w * dmu / mu);
+	double dg = c->ka * (1.0 - kae * kae) * q * q + c->ks * ea * rr;
+	double deps = c->eps_k * inv * (1.0 - w * dmu * (v_mps * sqrt_delta * inv));
 	double nn = c->two_over_pi * n_N;
 	double dfdw = nn * (dmu * g + mu * dg * deps);
 
 	if (small)
 		*large += bw < WHEELRAIL_EXP_SMALL && fabs(kse) < WHEELRAIL_ATAN_SMALL ? 0.0 : 1.0;
 	*df_domr = dfdw;
-	*df_dv = -dfdw - copysign(nn * mu * dg * eps / v_mps, slip);
+	*df_dv = -dfdw - copysign(nn * mu * dg * eps * (mu * sqrt_delta * inv), slip);
 	return copysign(nn * mu * g, slip);
 }
 

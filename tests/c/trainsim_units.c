@@ -128,6 +128,51 @@ main(void)
 		near("Cephes atan vs libm at 0.7, 3, -20", wheelrail_atan(0.7) + wheelrail_atan(3) +
 		    wheelrail_atan(-20), atan(0.7) + atan(3) + atan(-20), 1e-15, 0);
 	}
+	/*
+	 * The creep law's derivatives (the stage solves' Jacobian) against
+	 * central differences, h = 1e-6 of the slip velocity (truncation ~h^2,
+	 * relative 1e-6 is ample), while rolling (creepage 1e-5, the short
+	 * series) and in slip (0.2, exp and the general atan), both signs; the
+	 * value equals wheelrail_creep's to 1e-14 (different rounding).  The
+	 * rolling form flags slip and leaves rolling alone; no contact gives 0.
+	 */
+	{
+		double sq = sqrt(pow(n0 / (2 * 8.5e10), 2.0 / 3.0));
+		double cr[4] = { 1e-5, -1e-5, 0.2, -0.2 };
+		int j;
+
+		for (j = 0; j < 4; j++) {
+			double omr = v * (1 + cr[j]), hh = 1e-6 * fabs(omr - v), dfo, dfv, large = 0.0;
+			double fj = wheelrail_creep_jac(&wr, n0, sq, v, omr, &dfo, &dfv);
+			char what[96];
+
+			snprintf(what, sizeof what, "creep Jacobian dF/d(omega r) at creepage %g", cr[j]);
+			near(what, dfo, (wheelrail_creep(&wr, n0, sq, v, omr + hh) -
+			    wheelrail_creep(&wr, n0, sq, v, omr - hh)) / (2 * hh), 1e-6, 0);
+			snprintf(what, sizeof what, "creep Jacobian dF/dv at creepage %g", cr[j]);
+			near(what, dfv, (wheelrail_creep(&wr, n0, sq, v + hh, omr) -
+			    wheelrail_creep(&wr, n0, sq, v - hh, omr)) / (2 * hh), 1e-6, 0);
+			snprintf(what, sizeof what, "creep Jacobian's value at creepage %g", cr[j]);
+			near(what, fj, wheelrail_creep(&wr, n0, sq, v, omr), 1e-14, 0);
+			snprintf(what, sizeof what, "rolling form: flagged at creepage %g (1 = slip)",
+			    cr[j]);
+			fj = wheelrail_creep_core(&wr, n0, sq, v, omr, 1, &large);
+			near(what, large, fabs(cr[j]) > 1e-3 ? 1.0 : 0.0, 0, 0);
+			if (large == 0.0) {
+				snprintf(what, sizeof what, "rolling form = general law at creepage %g",
+				    cr[j]);
+				near(what, fj, wheelrail_creep(&wr, n0, sq, v, omr), 0, 0);
+			}
+		}
+		near("no contact (N = 0, delta = 0) in slip: F = 0",
+		    wheelrail_creep(&wr, 0.0, 0.0, v, 1.2 * v), 0.0, 0, 0);
+		{
+			double dfo, dfv, fj = wheelrail_creep_jac(&wr, 0.0, 0.0, v, 1.2 * v, &dfo, &dfv);
+
+			near("no contact: the Jacobian's F, dF/d(omega r), dF/dv all 0 (sum of |.|)",
+			    fabs(fj) + fabs(dfo) + fabs(dfv), 0.0, 0, 0);
+		}
+	}
 
 	/* Track look-up: sections hold from their start to the next. */
 	if (track_from_arrays(&t, 4, x, g, r, err, sizeof err) < 0) {
