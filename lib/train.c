@@ -593,8 +593,8 @@ creep_start(const struct train *tr, size_t k, double a, const double *y, const d
  * alone with the general one, from the same start.
  */
 static VEC_CLONES int
-solve_stiff_range(const struct train *tr, double a, double *y, const double *guess,
-    const double *guess_fi, double *fi, size_t k0, size_t k1)
+solve_stiff_range(const struct train *tr, double a, double *y, const double *guess_fi,
+    double *fi, size_t k0, size_t k1)
 {
 	size_t k;
 	const size_t oz = tr->o_wz, ovz = tr->o_v + tr->o_wz, ovx = tr->o_v + tr->o_wx;
@@ -610,14 +610,17 @@ solve_stiff_range(const struct train *tr, double a, double *y, const double *gue
 	 * and B = a^2/m_w*2*C_H the stage equation is G(s) = s^2 + B*s^3 - A = 0
 	 * (delta = 0 when A <= 0, no contact), convex and increasing for s > 0,
 	 * so Newton's method converges from any s > 0; start at the previous
-	 * stage's compression (the wheel follows the rail), no sqrt after it.
+	 * stage's compression (the wheel follows the rail; s_sq keeps it from
+	 * the wheelset's last solve, the previous stage's or, at a step's first
+	 * stage, the previous step's last), no sqrt after it.
 	 */
+	for (k = k0; k < k1; k++)
+		d0[k] = tr->delta0[k] + irregularity_at_unchecked(tr->irr, y[ox + k]) - y[oz + k] -
+		    a * y[ovz + k];      /* A */
+	SIMD_LOOP
 	for (k = k0; k < k1; k++) {
-		double eta = irregularity_at_unchecked(tr->irr, y[ox + k]);
-		double dg = tr->delta0[k] + irregularity_at_unchecked(tr->irr, guess[ox + k]) -
-		    guess[oz + k];
+		double dg = sq[k] * sq[k];   /* the wheelset's last compression (0 at first) */
 
-		d0[k] = tr->delta0[k] + eta - y[oz + k] - a * y[ovz + k];      /* A */
 		u[k] = d0[k] > 0.0 ? (dg > 0.0 && dg < d0[k] ? dg : d0[k]) : 0.0;
 	}
 	/* Two Newton steps, the second with the first's derivative. */
@@ -715,6 +718,7 @@ train_solve_stiff(double t, double a, double *y, const double *guess, const doub
 	int rc = 0;
 
 	(void)t;
+	(void)guess;    /* its compressions: s_sq holds them, without a track look-up */
 	if (tr->model != TRAIN_MODEL_2D)
 		return 0;
 #ifdef _OPENMP
@@ -725,7 +729,7 @@ train_solve_stiff(double t, double a, double *y, const double *guess, const doub
 		{
 			size_t nt = (size_t)omp_get_num_threads(), th = (size_t)omp_get_thread_num();
 			size_t c0 = tr->n * th / nt, c1 = tr->n * (th + 1) / nt;
-			int r = solve_stiff_range(tr, a, y, guess, guess_fi, fi, 4 * c0, 4 * c1);
+			int r = solve_stiff_range(tr, a, y, guess_fi, fi, 4 * c0, 4 * c1);
 
 			if (r != 0 && r < first)
 				first = r;
@@ -733,7 +737,7 @@ train_solve_stiff(double t, double a, double *y, const double *guess, const doub
 		return first == INT_MAX ? 0 : first;
 	}
 #endif
-	rc = solve_stiff_range(tr, a, y, guess, guess_fi, fi, 0, nw);
+	rc = solve_stiff_range(tr, a, y, guess_fi, fi, 0, nw);
 	return rc;
 }
 
