@@ -17,6 +17,9 @@ trap 'rm -rf "$tmp"' EXIT
 REPEAT=${REPEAT:-3}
 
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+# The hot loops have an AVX2 build chosen at start-up (lib/simd.h); the
+# same bits either way, but not the same speed.
+grep -qw avx2 /proc/cpuinfo 2>/dev/null && echo "vector code: AVX2" || echo "vector code: baseline (no AVX2)"
 
 # best DURATION NREPEAT ARGS...: the least CPU time of NREPEAT runs in
 # $tmp/cpu, the --stats line of that run in $tmp/stats
@@ -75,14 +78,45 @@ best 180 "$REPEAT" --train coupled --model lumped $track --integrator ark4
 row lumped 180 0
 pair "214-car 2D, level straight track" 180 60 --train single --cars 214 --start-m 6000
 
+# 214 cars on 2 threads (OpenMP, passive waits): CPU and wall clock of
+# one 30 s run each, the output compared byte for byte.
+echo "214-car 2D, 30 s, --threads 1 and 2 (wall clock needs 2 free cores):"
+for th in 1 2; do
+	OMP_WAIT_POLICY=passive /usr/bin/time -f '%U %S %e' -o "$tmp/time" "$BIN/trainsim" \
+	    --duration 30 --train single --cars 214 --start-m 6000 --threads "$th" >"$tmp/th$th.csv"
+	awk -v th="$th" '{ printf "  threads %d: cpu %.2f s, wall %.2f s = %.0fx real time\n",
+	    th, $1 + $2, $3, 30 / ($3 > 0.01 ? $3 : 0.01) }' "$tmp/time"
+	[ "$th" = 1 ] && cp "$tmp/time" "$tmp/time1"
+done
+awk -v w1="$(awk '{ print $3 }' "$tmp/time1")" '{ printf "  speed-up (wall) %.2f; same bytes: ", w1 / ($3 > 0.01 ? $3 : 0.01) }' "$tmp/time"
+cmp -s "$tmp/th1.csv" "$tmp/th2.csv" && echo yes || echo NO
+
 # The coupling pipeline (d0calc | gapref | trainsim | metrics, tanh, 2D, the
-# disturbances at their defaults), all four processes' CPU time.
+# disturbances at their defaults), all four processes' CPU time, best of REPEAT.
 for integ in default rk4; do
 	opt=""
 	[ "$integ" = rk4 ] && opt="--integrator rk4 --dt 0.002"
-	/usr/bin/time -f '%U %S' -o "$tmp/time" sh -c "'$BIN/d0calc' | '$BIN/gapref' --d0 - \
-	    --shape tanh --process couple 2>/dev/null | '$BIN/trainsim' $opt | '$BIN/metrics' >/dev/null"
-	awk -v i="$integ" '{ c = $1 + $2; if (c < 0.01) c = 0.01
+	b=""
+	i=0
+	while [ "$i" -lt "$REPEAT" ]; do
+		/usr/bin/time -f '%U %S' -o "$tmp/time" sh -c "'$BIN/d0calc' | '$BIN/gapref' --d0 - \
+		    --shape tanh --process couple 2>/dev/null | '$BIN/trainsim' $opt | '$BIN/metrics' >/dev/null"
+		c=$(awk '{ print $1 + $2 }' "$tmp/time")
+		if [ -z "$b" ] || awk -v c="$c" -v b="$b" 'BEGIN { exit !(c < b) }'; then b=$c; fi
+		i=$((i + 1))
+	done
+	awk -v i="$integ" -v c="$b" 'BEGIN { if (c < 0.01) c = 0.01
 		printf "pipeline d0calc|gapref|trainsim|metrics (tanh coupling, 180 s), %s: cpu %.2f s = %.0fx%s\n",
-		    i, c, 180 / c, i == "default" ? (180 / c >= 800 ? " (meets 800x)" : " (BELOW 800x)") : "" }' "$tmp/time"
+		    i, c, 180 / c, i == "default" ? (180 / c >= 800 ? " (meets 800x)" : " (BELOW 800x)") : "" }'
 done
+
+# Where the time goes (perf, when it can sample here): 12-car 2D, 180 s.
+if command -v perf >/dev/null 2>&1 &&
+    perf record -q -F 2000 -o "$tmp/perf.data" "$BIN/trainsim" --duration 180 --train coupled \
+    $track >/dev/null 2>"$tmp/perf.err"; then
+	echo "profile, 12-car 2D, default integrator (perf, share of the samples):"
+	perf report -i "$tmp/perf.data" --no-children --stdio 2>/dev/null |
+	    awk '/^ +[0-9.]+%/ && n < 10 { printf "  %7s  %s\n", $1, $NF; n++ }'
+else
+	echo "profile: perf not available or not allowed here (skipped)"
+fi

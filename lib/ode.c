@@ -165,44 +165,99 @@ ode_ark_free(struct ode_ark *s)
 	memset(s, 0, sizeof *s);
 }
 
+/* The most terms of one stage combination: s explicit and s implicit. */
+#define ODE_ARK_MAXTERMS (2 * ODE_ARK_MAXSTAGES)
+_Static_assert(ODE_ARK_MAXTERMS == 12, "combine_m and combine spell out 12 terms");
+
 /*
- * Y = Y0 + H*sum_{j<NJ} W[j]*F[j] over [LO, LO+LEN) (Y may be Y0), at
- * most three terms a pass, zero weights skipped.  The same sum, in the
- * same order, for every entry.
+ * Y = Y0 + sum_t C[t]*G[t] over [LO, HI), M terms (a constant where it is
+ * inlined, so the inner loop unrolls and the outer one vectorises), added
+ * in the order of the terms.  Y may be Y0.
  */
-static VEC_CLONES void
-stage_sum(double *y, const double *y0, double *const *f, const double *w, int nj, double h,
-    size_t lo, size_t len)
+static ALWAYS_INLINE void
+combine_m(double *y, const double *y0, const double *const *g, const double *c, int m,
+    size_t lo, size_t hi)
 {
-	size_t i, hi = lo + len;
-	const double *src = y0;
-	int j = 0;
+	/* The terms in scalars (no store to Y can change them), the unused ones
+	 * dropped by the compiler (M is a constant); the entries are
+	 * independent (Y may be Y0, entry by entry; the terms are other arrays). */
+#define TERM_VARS(t) const double *p##t = (t) < m ? g[t] : NULL; \
+	double w##t = (t) < m ? c[t] : 0.0;
+	TERM_VARS(0) TERM_VARS(1) TERM_VARS(2) TERM_VARS(3) TERM_VARS(4) TERM_VARS(5)
+	TERM_VARS(6) TERM_VARS(7) TERM_VARS(8) TERM_VARS(9) TERM_VARS(10) TERM_VARS(11)
+#undef TERM_VARS
+	size_t i;
 
-	while (j < nj) {
-		const double *g[3] = { NULL, NULL, NULL };
-		double c[3] = { 0.0, 0.0, 0.0 };
-		int m = 0;
+	SIMD_LOOP
+	for (i = lo; i < hi; i++) {
+		double acc = y0[i];
 
-		for (; j < nj && m < 3; j++)
-			if (w[j] != 0.0) {
-				g[m] = f[j];
-				c[m++] = h * w[j];
-			}
-		if (m == 3)
-			for (i = lo; i < hi; i++)
-				y[i] = src[i] + c[0] * g[0][i] + c[1] * g[1][i] + c[2] * g[2][i];
-		else if (m == 2)
-			for (i = lo; i < hi; i++)
-				y[i] = src[i] + c[0] * g[0][i] + c[1] * g[1][i];
-		else if (m == 1)
-			for (i = lo; i < hi; i++)
-				y[i] = src[i] + c[0] * g[0][i];
-		else if (src != y)
-			memcpy(y + lo, src + lo, len * sizeof *y);
-		src = y;
+#define TERM(t) if ((t) < m) acc += w##t * p##t[i];
+		TERM(0) TERM(1) TERM(2) TERM(3) TERM(4) TERM(5)
+		TERM(6) TERM(7) TERM(8) TERM(9) TERM(10) TERM(11)
+#undef TERM
+		y[i] = acc;
 	}
-	if (nj == 0 && y != y0)
-		memcpy(y + lo, y0 + lo, len * sizeof *y);
+}
+
+static VEC_CLONES void
+combine(double *y, const double *y0, const double *const *g, const double *c, int m,
+    size_t lo, size_t hi)
+{
+	switch (m) {
+	case 0:
+		if (y != y0)
+			memcpy(y + lo, y0 + lo, (hi - lo) * sizeof *y);
+		break;
+#define COMBINE_CASE(M) case M: combine_m(y, y0, g, c, M, lo, hi); break;
+	COMBINE_CASE(1) COMBINE_CASE(2) COMBINE_CASE(3) COMBINE_CASE(4) COMBINE_CASE(5)
+	COMBINE_CASE(6) COMBINE_CASE(7) COMBINE_CASE(8) COMBINE_CASE(9) COMBINE_CASE(10)
+	COMBINE_CASE(11) COMBINE_CASE(12)
+#undef COMBINE_CASE
+	default:
+		break;
+	}
+}
+
+/* Appends the non-zero H*W[j]*F[j], j < NJ, to the terms G, C (M of them). */
+static int
+add_terms(const double **g, double *c, int m, double *const *f, const double *w, int nj,
+    double h)
+{
+	int j;
+
+	for (j = 0; j < nj; j++)
+		if (w[j] != 0.0) {
+			g[m] = f[j];
+			c[m++] = h * w[j];
+		}
+	return m;
+}
+
+/*
+ * Y = Y0 + H*sum_j WE[j]*FE[j] + H*sum_j WI[j]*FI[j], j < NJ, the implicit
+ * terms only in the system's ranges (sorted, disjoint: train.h's layout),
+ * one pass over the state: the explicit terms everywhere, then the
+ * implicit ones, zero weights skipped, the same order for every entry.
+ */
+static void
+stage_sum(double *y, const double *y0, const struct ode_ark *s, const struct ode_imex_system *sys,
+    const double *we, const double *wi, int nj, double h)
+{
+	const double *g[ODE_ARK_MAXTERMS];
+	double c[ODE_ARK_MAXTERMS];
+	int me = add_terms(g, c, 0, s->fe, we, nj, h), mi = add_terms(g, c, me, s->fi, wi, nj, h);
+	size_t at = 0;
+	int k;
+
+	for (k = 0; k < sys->nranges; k++) {
+		size_t lo = sys->range_lo[k], hi = lo + sys->range_len[k];
+
+		combine(y, y0, g, c, me, at, lo);
+		combine(y, y0, g, c, mi, lo, hi);
+		at = hi;
+	}
+	combine(y, y0, g, c, me, at, s->dim);
 }
 
 int
@@ -229,10 +284,7 @@ ode_ark_step(struct ode_ark *s, const struct ode_imex_system *sys, double t, dou
 		double *yi = s->ys[i & 1], ti = t + tb->c[i] * h;
 
 		/* Z_i: y_n plus the known stages, explicit and implicit. */
-		stage_sum(yi, y, s->fe, tb->ae[i], i, h, 0, n);
-		for (k = 0; k < sys->nranges; k++)
-			stage_sum(yi, yi, s->fi, tb->ai[i], i, h, sys->range_lo[k],
-			    sys->range_len[k]);
+		stage_sum(yi, y, s, sys, tb->ae[i], tb->ai[i], i, h);
 		s->stage = yi;
 		if ((rc = sys->solve(ti, h * tb->gamma, yi, guess, guess_fi, s->fi[i],
 		    sys->params)) != 0)
@@ -244,8 +296,6 @@ ode_ark_step(struct ode_ark *s, const struct ode_imex_system *sys, double t, dou
 		guess = yi;
 		guess_fi = s->fi[i];
 	}
-	stage_sum(y, y, s->fe, tb->b, tb->s, h, 0, n);
-	for (k = 0; k < sys->nranges; k++)
-		stage_sum(y, y, s->fi, tb->b, tb->s, h, sys->range_lo[k], sys->range_len[k]);
+	stage_sum(y, y, s, sys, tb->b, tb->b, tb->s, h);
 	return 0;
 }

@@ -69,7 +69,8 @@ int ode_rk4_step_k1(struct ode_rk4 *s, const struct ode_system *sys, double t, d
  * Newton steps per wheelset, not a linear system of the whole train.
  *
  * fI may be non-zero only in the index ranges the system declares (at
- * most ODE_IMEX_RANGES), which keeps the implicit terms' updates short.
+ * most ODE_IMEX_RANGES, ascending and disjoint), which keeps the implicit
+ * terms' updates short.
  */
 enum ode_method { ODE_RK4 = 0, ODE_ARK3 = 1, ODE_ARK4 = 2 };
 
