@@ -549,24 +549,33 @@ creep_at(const struct train *tr, size_t k, double a, double nrm, double sq, doub
 }
 
 /*
- * The creep block's first two Newton steps for wheelset K from the
- * previous stage's force (the second with the first one's derivative):
- * *U the iterate, *DU its correction, *DR the inverse derivative.
+ * The creep block's first Newton step for wheelset K from the previous
+ * stage's force: *U the iterate, *DR the inverse derivative there.
  */
 static ALWAYS_INLINE void
-creep_start(const struct train *tr, size_t k, double a, const double *y, const double *guess_fi,
-    double *u, double *du, double *dr, int small, double *large)
+creep_first(const struct train *tr, size_t k, double a, const double *y, const double *guess_fi,
+    double *u, double *dr, int small, double *large)
 {
 	const size_t ovx = tr->o_v + tr->o_wx, oom = tr->o_om;
-	const double *nrm = tr->s_nrm, *sq = tr->s_sq;
-	double f = guess_fi[ovx + k] / tr->inv_mw[k], zomr = y[oom + k] * tr->r[k], d, c;
+	double f = guess_fi[ovx + k] / tr->inv_mw[k], d, c;
 
-	c = creep_at(tr, k, a, nrm[k], sq[k], y[ovx + k], zomr, f, &d, small, large);
+	c = creep_at(tr, k, a, tr->s_nrm[k], tr->s_sq[k], y[ovx + k], y[oom + k] * tr->r[k], f, &d,
+	    small, large);
 	d = 1.0 / d;
 	*u = f - (f - c) * d;
-	*du = -(*u - creep_at(tr, k, a, nrm[k], sq[k], y[ovx + k], zomr, *u, NULL, small,
-	    large)) * d;
 	*dr = d;
+}
+
+/* The second step at *U, with the first one's derivative DR (simplified
+ * Newton): the correction. */
+static ALWAYS_INLINE double
+creep_second(const struct train *tr, size_t k, double a, const double *y, double u, double dr,
+    int small, double *large)
+{
+	const size_t ovx = tr->o_v + tr->o_wx, oom = tr->o_om;
+
+	return -(u - creep_at(tr, k, a, tr->s_nrm[k], tr->s_sq[k], y[ovx + k],
+	    y[oom + k] * tr->r[k], u, NULL, small, large)) * dr;
 }
 
 /*
@@ -668,15 +677,22 @@ solve_stiff_range(const struct train *tr, double a, double *y, const double *gue
 	 * tolerance).
 	 */
 	nlarge = 0.0;
+	/* two short loops, not one: more wheelsets in flight in the processor */
+	SIMD_LOOP
+	for (k = k0; k < k1; k++) {
+		double lg = 0.0, uk, drk;
+
+		creep_first(tr, k, a, y, guess_fi, &uk, &drk, 1, &lg);
+		u[k] = uk;
+		dr[k] = drk;
+		large[k] = lg;
+	}
 	SIMD_SUM(nlarge)
 	for (k = k0; k < k1; k++) {
-		double lg = 0.0, uk, duk, drk;
+		double lg = large[k], duk = creep_second(tr, k, a, y, u[k], dr[k], 1, &lg);
 
-		creep_start(tr, k, a, y, guess_fi, &uk, &duk, &drk, 1, &lg);
 		lg += fabs(duk) < 1e-6 * nrm[k] + 1e-9 ? 0.0 : 1.0;
-		u[k] = uk;
 		du[k] = duk;
-		dr[k] = drk;
 		large[k] = lg;
 		nlarge += lg;
 	}
@@ -685,7 +701,8 @@ solve_stiff_range(const struct train *tr, double a, double *y, const double *gue
 
 		if (large[k] == 0.0)
 			continue;
-		creep_start(tr, k, a, y, guess_fi, &u[k], &du[k], &dr[k], 0, NULL);
+		creep_first(tr, k, a, y, guess_fi, &u[k], &dr[k], 0, NULL);
+		du[k] = creep_second(tr, k, a, y, u[k], dr[k], 0, NULL);
 		/* rarely: on until the correction is below 1e-6*N (error ~1e-4 N) */
 		for (it = 0; !(fabs(du[k]) < 1e-6 * nrm[k] + 1e-9); it++) {
 			if (it == STIFF_MAXIT)
