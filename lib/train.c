@@ -1230,6 +1230,47 @@ train_wheelset_normal(const struct train *tr, const double *y, int w)
 
 #define CHECK(cond, ...) do { if (!(cond)) { snprintf(err, errlen, __VA_ARGS__); return -1; } } while (0)
 
+/* 1 when the N entries of Y are all finite (x - x is 0 only for those). */
+static VEC_CLONES int
+states_finite(const double *y, size_t n)
+{
+	double bad = 0.0;
+	size_t j;
+
+	SIMD_SUM(bad)
+	for (j = 0; j < n; j++)
+		bad += y[j] - y[j] == 0.0 ? 0.0 : 1.0;
+	return bad == 0.0;
+}
+
+/*
+ * The 2D bodies' checks of train_check at once, as vector loops (every
+ * step runs them): 1 when every body passes, else 0 and train_check
+ * looks body by body for the message.  The same comparisons.
+ */
+static VEC_CLONES int
+bodies_plausible(const struct train *tr, const double *y)
+{
+	const size_t n = (size_t)tr->n;
+	const double *bz = y + tr->o_bz, *bth = y + tr->o_bth, *fz = y + tr->o_fz;
+	const double *fth = y + tr->o_fth, *wz = y + tr->o_wz, *om = y + tr->o_om;
+	const double *vw = y + tr->o_v + tr->o_wx;
+	double bad = 0.0;
+	size_t i;
+
+	SIMD_SUM(bad)
+	for (i = 0; i < n; i++)
+		bad += fabs(bz[i]) < 0.05 && fabs(bth[i]) < 0.05 ? 0.0 : 1.0;
+	SIMD_SUM(bad)
+	for (i = 0; i < 2 * n; i++)
+		bad += fabs(fz[i]) < 0.05 && fabs(fth[i]) < 0.05 ? 0.0 : 1.0;
+	SIMD_SUM(bad)
+	for (i = 0; i < 4 * n; i++)
+		bad += fabs(wz[i]) < 0.05 && fabs((om[i] * tr->r[i] - vw[i]) / vw[i]) < 0.5 ?
+		    0.0 : 1.0;
+	return bad == 0.0;
+}
+
 /*
  * Names state entry J of the 2D layout (train.h) as "car C: QUANTITY",
  * for messages.
@@ -1272,12 +1313,10 @@ int
 train_check(const struct train *tr, const double *y, char *err, size_t errlen)
 {
 	int n = tr->n, i, k;
-	double sum = 0.0, xlo = track_start_m(tr->track), xhi = track_end_m(tr->track);
+	double xlo = track_start_m(tr->track), xhi = track_end_m(tr->track);
 	size_t j;
 
-	for (j = 0; j < tr->dim; j++)
-		sum += y[j];
-	if (!isfinite(sum)) {
+	if (!states_finite(y, tr->dim)) {
 		for (j = 0; j < tr->dim && isfinite(y[j]); j++)
 			;
 		if (tr->model == TRAIN_MODEL_LUMPED)
@@ -1317,6 +1356,8 @@ train_check(const struct train *tr, const double *y, char *err, size_t errlen)
 		    "(%.6g..%.6g m)", rear, front, irregularity_start_m(tr->irr),
 		    irregularity_end_m(tr->irr));
 	}
+	if (bodies_plausible(tr, y))
+		return 0;
 	for (i = 0; i < n; i++) {
 		const double lim_z = 0.05, lim_th = 0.05;
 
