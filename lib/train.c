@@ -511,16 +511,54 @@ rhs_2d_cars(const struct train *tr, const double *y, double *dydt, double *fi,
 	car_suspensions(tr, y, dydt, c0, c1);
 }
 
+/*
+ * The couplers and the bodies' Newton: coupler c (faces at +-half length,
+ * coupler height; moment -h_P*F_x) into s_fcpl[c + 1], all couplers as
+ * vectors; then each body adds the coupler ahead of it and subtracts the
+ * one behind (the order of one coupler at a time) and divides by its
+ * mass and inertia.  Selects, not branches, at the train's ends.
+ */
+static VEC_CLONES void
+rhs_2d_couplers(const struct train *tr, const double *y, double *dydt)
+{
+	const int n = tr->n;
+	const double *v = y + tr->o_v;
+	const double *restrict bx = y + tr->o_bx, *restrict bth = y + tr->o_bth;
+	const double *restrict vbx = v + tr->o_bx, *restrict vbth = v + tr->o_bth;
+	const double *restrict hc = tr->h_coupler_b, *restrict hl = tr->half_len;
+	double *restrict a = dydt + tr->o_v;
+	double *restrict Fbx = a + tr->o_bx, *restrict Fbz = a + tr->o_bz, *restrict Mb = a + tr->o_bth;
+	double *restrict fc = tr->s_fcpl;
+	int i;
+
+	SIMD_LOOP
+	for (i = 0; i < n - 1; i++) {
+		double e = (bx[i] - hl[i] - hc[i] * bth[i]) - (bx[i + 1] + hl[i + 1] - hc[i + 1] * bth[i + 1]);
+		double de = (vbx[i] - hc[i] * vbth[i]) - (vbx[i + 1] - hc[i + 1] * vbth[i + 1]);
+
+		fc[i + 1] = coupler_force(tr, i, e, de);
+	}
+	SIMD_LOOP
+	for (i = 0; i < n; i++) {
+		double f = Fbx[i], m = Mb[i], f1 = f + fc[i], m1 = m - hc[i] * fc[i];
+
+		f = i > 0 ? f1 : f;
+		m = i > 0 ? m1 : m;
+		f1 = f - fc[i + 1];
+		m1 = m + hc[i] * fc[i + 1];
+		f = i < n - 1 ? f1 : f;
+		m = i < n - 1 ? m1 : m;
+		Fbx[i] = f * tr->inv_mb[i];
+		Fbz[i] *= tr->inv_mb[i];
+		Mb[i] = m * tr->inv_ib[i];
+	}
+}
+
 static int
 rhs_2d(const struct train *tr, const double *y, double *dydt, double *fi, enum rhs_part part)
 {
 	const size_t n = (size_t)tr->n;
 	const double *v = y + tr->o_v;
-	const double *restrict bx = y + tr->o_bx, *restrict bth = y + tr->o_bth;
-	const double *restrict vbx = v + tr->o_bx, *restrict vbth = v + tr->o_bth;
-	double *restrict a = dydt + tr->o_v;
-	double *restrict Fbx = a + tr->o_bx, *restrict Fbz = a + tr->o_bz, *restrict Mb = a + tr->o_bth;
-	size_t i;
 
 	/* Kinematics: the positions' derivatives are the velocities. */
 	memcpy(dydt, v, 17 * n * sizeof *dydt);
@@ -536,27 +574,7 @@ rhs_2d(const struct train *tr, const double *y, double *dydt, double *fi, enum r
 	} else
 #endif
 		rhs_2d_cars(tr, y, dydt, fi, part, 0, n);
-
-	/* Couplers: faces at +-half length, coupler height; moment -h_P*F_x. */
-	for (i = 0; i + 1 < n; i++) {
-		double hc0 = tr->h_coupler_b[i], hc1 = tr->h_coupler_b[i + 1];
-		double e = (bx[i] - tr->half_len[i] - hc0 * bth[i]) -
-		    (bx[i + 1] + tr->half_len[i + 1] - hc1 * bth[i + 1]);
-		double de = (vbx[i] - hc0 * vbth[i]) - (vbx[i + 1] - hc1 * vbth[i + 1]);
-		double f = coupler_force(tr, (int)i, e, de);
-
-		Fbx[i] -= f;
-		Mb[i] += hc0 * f;
-		Fbx[i + 1] += f;
-		Mb[i + 1] -= hc1 * f;
-	}
-
-	/* Newton: forces to accelerations. */
-	for (i = 0; i < n; i++) {
-		Fbx[i] *= tr->inv_mb[i];
-		Fbz[i] *= tr->inv_mb[i];
-		Mb[i] *= tr->inv_ib[i];
-	}
+	rhs_2d_couplers(tr, y, dydt);
 	return 0;
 }
 

@@ -120,6 +120,7 @@ enum train_coupler_mode { TRAIN_COUPLER_COMPRESSION_ONLY = 0, TRAIN_COUPLER_LATC
 	X(double, s_cf, 4)            /* non-zero: the creep law off its rolling form */ \
 	X(double, s_cl, 4) \
 	X(double, s_tq, 4)            /* rhs scratch: a quarter of the car's T/B force */ \
+	X(double, s_fcpl, 2)          /* rhs scratch: coupler c's force at c + 1 (n + 1 used) */ \
 	X(double, eq_defl, 1)         /* train_equilibrium scratch: coupler deflections */ \
 	X(double, eq_xb, 1)           /* train_equilibrium scratch: body positions */ \
 	X(double, eq_acc, 1)          /* train_equilibrium scratch: car accelerations */
