@@ -419,9 +419,12 @@ car_frame(const struct train *tr, const double *y, double *a, size_t i, size_t j
  * The suspensions of cars [C0, C1): the bodies' forces and moments
  * (accelerations after the couplers, rhs_2d), the frames' and wheelsets'
  * accelerations.  One car a lane: the loop runs over vectors of cars.
+ * Y and DYDT do not overlap (restrict): a car's loads then group into
+ * whole vectors across its stores (no gaps, no scalar epilogue).
  */
 static ALWAYS_INLINE void
-car_suspensions(const struct train *tr, const double *y, double *dydt, size_t c0, size_t c1)
+car_suspensions(const struct train *tr, const double *restrict y, double *restrict dydt, size_t c0,
+    size_t c1)
 {
 	const struct resistance_params res = tr->res;
 	double *a = dydt + tr->o_v;     /* forces in, accelerations out */
