@@ -21,6 +21,9 @@ ifeq ($(SAN),1)
 BUILD    = build/san
 BIN      = build/san/bin
 SANFLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+# The sanitizer build runs the baseline code of the hot loops, not their
+# AVX2 clones (lib/simd.h): tests/determinism.bats compares the two builds.
+CLONES   = -DDYNCOUPLE_NO_CLONES
 else
 BUILD    = build/obj
 BIN      = bin
@@ -31,7 +34,7 @@ TBIN     = $(BUILD)/t
 # trainsim --threads splits long trains over OpenMP threads; `make OPENMP=`
 # builds without (a compiler without OpenMP: --threads then runs one thread).
 OPENMP  ?= -fopenmp
-ALL_CFLAGS = $(STD) $(WARN) $(CFLAGS) $(OPENMP) $(SANFLAGS) -Ilib -DDYNCOUPLE_VERSION='"$(VERSION)"'
+ALL_CFLAGS = $(STD) $(WARN) $(CFLAGS) $(OPENMP) $(SANFLAGS) $(CLONES) -Ilib -DDYNCOUPLE_VERSION='"$(VERSION)"'
 
 LIB_SRC  = $(wildcard lib/*.c)
 LIB_OBJ  = $(LIB_SRC:lib/%.c=$(BUILD)/lib/%.o)

@@ -53,3 +53,18 @@ twice() {
 	"$BIN/trainsim" --train coupled --duration 2 --seed 4 --full >"$T/two.4"
 	run -1 cmp -s "$T/two.1" "$T/two.4"
 }
+
+# The hot loops have an AVX2 build chosen at start-up (lib/simd.h); the
+# sanitizer build (make SAN=1) has only the baseline one.  Without FMA
+# contraction or reordering (ISO C) both do the same operations: the same
+# bytes.  Runs in the sanitizer pass of CI, when ./bin is built too.
+@test "determinism: the build without the AVX2 clones writes the bytes of ./bin (2D, slip)" {
+	[ "$BIN" != "$TOP/bin" ] && [ -x "$TOP/bin/trainsim" ] ||
+	    skip "needs both builds: run under make SAN=1 check after make"
+	# the exponential coupling (110 s) has wheelsets off the rolling form
+	"$BIN/gapref" --shape exp --process couple 2>/dev/null >"$T/ref.csv"
+	"$BIN/trainsim" --seed 5 --full "$T/ref.csv" >"$T/run.test"
+	"$TOP/bin/trainsim" --seed 5 --full "$T/ref.csv" >"$T/run.top"
+	run -0 cmp "$T/run.test" "$T/run.top"
+	[ "$(wc -l <"$T/run.top")" -gt 10000 ]
+}
