@@ -156,19 +156,36 @@ train_init(struct train *tr, int model, const struct model_params *p,
 	return 0;
 }
 
-/* Applied T/B force of cars [C0, C1) from the lag states, into OUT. */
-static void
+/*
+ * Applied T/B force of cars [C0, C1) from the lag states, into OUT.  Each
+ * car's envelope and share by selects between the two types and the two
+ * trains (not an indexed load), so the loop runs on vectors.
+ */
+_Static_assert(PARAMS_NTYPES == 2, "train_tb_range selects between two vehicle types");
+static ALWAYS_INLINE void
 train_tb_range(const struct train *tr, const double *y, double *out, int c0, int c1)
 {
-	const double *v = y + tr->o_v;   /* body (lumped: car) speeds */
-	double share[2];
+	const double *restrict v = y + tr->o_v;   /* body (lumped: car) speeds */
+	const struct traction_params t0 = tr->tb[PARAMS_TRAILER], t1 = tr->tb[PARAMS_MOTOR];
+	double share0, share1;
 	int i;
 
-	share[0] = y[tr->o_fa] * tr->inv_nmotor[0];
-	share[1] = tr->ntrains == 2 ? y[tr->o_fa + 1] * tr->inv_nmotor[1] : 0.0;
-	for (i = c0; i < c1; i++)
+	share0 = y[tr->o_fa] * tr->inv_nmotor[0];
+	share1 = tr->ntrains == 2 ? y[tr->o_fa + 1] * tr->inv_nmotor[1] : 0.0;
+	SIMD_LOOP
+	for (i = c0; i < c1; i++) {
+		int m = tr->type[i] == PARAMS_MOTOR;
+		struct traction_params p = {
+			.traction_fmax_N = m ? t1.traction_fmax_N : t0.traction_fmax_N,
+			.traction_power_W = m ? t1.traction_power_W : t0.traction_power_W,
+			.brake_fmax_N = m ? t1.brake_fmax_N : t0.brake_fmax_N,
+			.brake_power_W = m ? t1.brake_power_W : t0.brake_power_W,
+			.brake_fade_mps = m ? t1.brake_fade_mps : t0.brake_fade_mps,
+		};
+
 		out[i] = tr->motor[i] *
-		    traction_saturate_N(&tr->tb[tr->type[i]], share[tr->train_of[i]], v[i]);
+		    traction_saturate_N(&p, tr->train_of[i] ? share1 : share0, v[i]);
+	}
 }
 
 /* Applied T/B force of every car (fills OUT). */
