@@ -314,45 +314,69 @@ wheelset_contacts(const struct train *tr, const double *y, size_t k0, size_t k1)
  * section has all seven bodies in it (one look-up for all, kept in s_row
  * as row + 1); a car on a section boundary looks every body up.  The
  * train moves less than a metre a step, so a car still inside the kept
- * section (three compares) keeps its values: the same rows, so the same
- * bits, as looked up afresh (track_row is exact on the section bounds).
+ * section keeps its values (car_gravity checks): the same rows, so the
+ * same bits, as looked up afresh (track_row is exact on the section
+ * bounds).  This fills car I's.
+ */
+static ALWAYS_INLINE void
+car_gravity_fill(const struct train *tr, const double *y, size_t i)
+{
+	const struct track *trk = tr->track;
+	const double *bx = y + tr->o_bx, *fx = y + tr->o_fx, *wx = y + tr->o_wx;
+	const double g = tr->g, wb = g * tr->mb[i], wf = g * tr->mf[i];
+	size_t r = track_row(trk, wx[4 * i + 3]), rb, rf[2], rw[4];
+	int k;
+
+	tr->s_row[i] = trk->x_m[r + 1] > wx[4 * i] ? r + 1 : 0;
+	rb = tr->s_row[i] ? r : track_row(trk, bx[i]);
+	for (k = 0; k < 2; k++)
+		rf[k] = tr->s_row[i] ? r : track_row(trk, fx[2 * i + (size_t)k]);
+	for (k = 0; k < 4; k++)
+		rw[k] = tr->s_row[i] ? r : track_row(trk, wx[4 * i + (size_t)k]);
+	tr->s_gbx[i] = wb * trk->sin_slope[rb];
+	tr->s_gbz[i] = wb * trk->cos_slope[rb];
+	tr->s_gcw[i] = tr->m_car[i] * g * trk->curve_per_weight[rb];
+	for (k = 0; k < 2; k++) {
+		tr->s_gfx[2 * i + (size_t)k] = wf * trk->sin_slope[rf[k]];
+		tr->s_gfz[2 * i + (size_t)k] = wf * trk->cos_slope[rf[k]];
+	}
+	for (k = 0; k < 4; k++) {
+		size_t w = 4 * i + (size_t)k;
+
+		tr->s_gwx[w] = tr->w_weight[w] * trk->sin_slope[rw[k]];
+		tr->s_gwz[w] = tr->w_weight[w] * trk->cos_slope[rw[k]];
+	}
+}
+
+/*
+ * The check of car_gravity, on vectors of cars: a car keeps its values
+ * while all four wheelsets lie inside its kept section (the rear and the
+ * front in it is what the look-up would need; the other two make the
+ * loads whole vectors).  Selects and a flag a car, s_gstale.
  */
 static ALWAYS_INLINE void
 car_gravity(const struct train *tr, const double *y, size_t c0, size_t c1)
 {
-	const struct track *trk = tr->track;
-	const double *bx = y + tr->o_bx, *fx = y + tr->o_fx, *wx = y + tr->o_wx;
-	const double g = tr->g;
+	const double *restrict xm = tr->track->x_m, *restrict wx = y + tr->o_wx;
+	const size_t *restrict row = tr->s_row;
+	double *restrict stale = tr->s_gstale;
+	double nstale = 0.0;
 	size_t i;
-	int k;
 
+	SIMD_SUM(nstale)
 	for (i = c0; i < c1; i++) {
-		double xr = wx[4 * i + 3], xf = wx[4 * i], wb = g * tr->mb[i], wf = g * tr->mf[i];
-		size_t r = tr->s_row[i], rb, rf[2], rw[4];
+		size_t r = row[i], hi = r != 0 ? r : 1;
+		double lo = xm[hi - 1], up = xm[hi];
+		double w0 = wx[4 * i], w1 = wx[4 * i + 1], w2 = wx[4 * i + 2], w3 = wx[4 * i + 3];
+		int keep = (r != 0) & (lo <= w3) & (w3 < up) & (lo <= w2) & (w2 < up) &
+		    (lo <= w1) & (w1 < up) & (lo <= w0) & (w0 < up);
 
-		if (r != 0 && trk->x_m[r - 1] <= xr && xr < trk->x_m[r] && xf < trk->x_m[r])
-			continue;
-		r = track_row(trk, xr);
-		tr->s_row[i] = trk->x_m[r + 1] > xf ? r + 1 : 0;
-		rb = tr->s_row[i] ? r : track_row(trk, bx[i]);
-		for (k = 0; k < 2; k++)
-			rf[k] = tr->s_row[i] ? r : track_row(trk, fx[2 * i + (size_t)k]);
-		for (k = 0; k < 4; k++)
-			rw[k] = tr->s_row[i] ? r : track_row(trk, wx[4 * i + (size_t)k]);
-		tr->s_gbx[i] = wb * trk->sin_slope[rb];
-		tr->s_gbz[i] = wb * trk->cos_slope[rb];
-		tr->s_gcw[i] = tr->m_car[i] * g * trk->curve_per_weight[rb];
-		for (k = 0; k < 2; k++) {
-			tr->s_gfx[2 * i + (size_t)k] = wf * trk->sin_slope[rf[k]];
-			tr->s_gfz[2 * i + (size_t)k] = wf * trk->cos_slope[rf[k]];
-		}
-		for (k = 0; k < 4; k++) {
-			size_t w = 4 * i + (size_t)k;
-
-			tr->s_gwx[w] = tr->w_weight[w] * trk->sin_slope[rw[k]];
-			tr->s_gwz[w] = tr->w_weight[w] * trk->cos_slope[rw[k]];
-		}
+		stale[i] = keep ? 0.0 : 1.0;
+		nstale += stale[i];
 	}
+	for (i = c0; nstale != 0.0 && i < c1; i++)
+		if (stale[i] != 0.0)
+			car_gravity_fill(tr, y, i);
 }
 
 /* Position and velocity of a car body or a bogie frame. */

@@ -116,6 +116,7 @@ enum train_coupler_mode { TRAIN_COUPLER_COMPRESSION_ONLY = 0, TRAIN_COUPLER_LATC
 	X(double, s_gwx, 4) \
 	X(double, s_gwz, 4) \
 	X(double, s_gcw, 1) \
+	X(double, s_gstale, 1)        /* rhs scratch: non-zero: the car left its kept section */ \
 	X(double, s_cn, 4)            /* rhs scratch: contact normal force, creep force, */ \
 	X(double, s_cf, 4)            /* non-zero: the creep law off its rolling form */ \
 	X(double, s_cl, 4) \
