@@ -54,19 +54,30 @@ void draftgear_coef_init(struct draftgear_coef *c, const struct draftgear_params
 /* Returns 0, or -1 with a reason in *WHY for an invalid table. */
 int draftgear_check(const struct draftgear_params *p, const char **why);
 
-/* Loading-curve force (N) of one gear at deflection magnitude AD_M >= 0. */
+/*
+ * Loading-curve force (N) of one gear at deflection magnitude AD_M >= 0.
+ * The table's segment by selects, not an indexed load, so that a loop
+ * over couplers runs on vectors (GCC does not gather from the table).
+ */
+_Static_assert(DRAFTGEAR_NPOINTS == 6, "draftgear_loading selects among 5 segments");
 static inline double
 draftgear_loading(const struct draftgear_coef *c, double ad_m)
 {
 	double dt = ad_m < c->d_end ? ad_m : c->d_end;
 	double pos = dt * c->inv_step;
 	int i = (int)pos;
-	double over = ad_m - c->d_end;
+	double over = ad_m - c->d_end, f = c->f[0], slope = c->slope[0];
 
-	if (i > DRAFTGEAR_NPOINTS - 2)
-		i = DRAFTGEAR_NPOINTS - 2;
-	return c->f[i] + (pos - i) * c->slope[i] +
-	    c->stop_k * (over > 0.0 ? over : 0.0);
+	i = i > DRAFTGEAR_NPOINTS - 2 ? DRAFTGEAR_NPOINTS - 2 : i;
+	f = i >= 1 ? c->f[1] : f;
+	slope = i >= 1 ? c->slope[1] : slope;
+	f = i >= 2 ? c->f[2] : f;
+	slope = i >= 2 ? c->slope[2] : slope;
+	f = i >= 3 ? c->f[3] : f;
+	slope = i >= 3 ? c->slope[3] : slope;
+	f = i >= 4 ? c->f[4] : f;
+	slope = i >= 4 ? c->slope[4] : slope;
+	return f + (pos - i) * slope + c->stop_k * (over > 0.0 ? over : 0.0);
 }
 
 /* Force (N, tension positive) of one gear at deflection D_M and rate V_MPS. */
