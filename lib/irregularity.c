@@ -85,6 +85,7 @@ irregularity_build(struct irregularity *irr, const struct irregularity_params *p
 		snprintf(err, errlen, "irregularity: empty stretch or step");
 		return -1;
 	}
+	/* at most 2^28 points: irregularity_at_unchecked indexes with an int */
 	while (n * h < span && n < ((size_t)1 << 28))
 		n *= 2;
 	if (n * h < span) {

@@ -78,13 +78,15 @@ irregularity_end_m(const struct irregularity *irr)
  * Profile (m) at X_M without the clamp, for the right-hand side: X_M must
  * lie in [irregularity_start_m, irregularity_end_m] (train_check keeps the
  * train 10 m inside).  A perfect rail (ENABLED = 0) has inv_h = 0 and
- * reads its zero at any position.
+ * reads its zero at any position.  The index is an int (the table has at
+ * most 2^28 points), which vector code converts and gathers in one
+ * instruction each; the value is the same as with a size_t.
  */
 static inline double
 irregularity_at_unchecked(const struct irregularity *irr, double x_m)
 {
 	double p = (x_m - irr->x0_m) * irr->inv_h;
-	size_t i = (size_t)p;
+	int i = (int)p;
 
 	return irr->eta_m[i] + (p - (double)i) * (irr->eta_m[i + 1] - irr->eta_m[i]);
 }

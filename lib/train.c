@@ -737,6 +737,7 @@ solve_stiff_range(const struct train *tr, double a, double *y, const double *gue
 	 * the wheelset's last solve, the previous stage's or, at a step's first
 	 * stage, the previous step's last), no sqrt after it.
 	 */
+	SIMD_LOOP
 	for (k = k0; k < k1; k++)
 		d0[k] = tr->delta0[k] + irregularity_at_unchecked(tr->irr, y[ox + k]) - y[oz + k] -
 		    a * y[ovz + k];      /* A */
