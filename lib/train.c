@@ -275,25 +275,31 @@ wheelset_contact(const struct train *tr, size_t k, double delta, double vx, doub
 	return wheelrail_creep_core(&tr->wr, *nrm, sq, vden, om * tr->r[k], small, large);
 }
 
+/* Wheelset K's Hertz compression at Y, delta0 + eta(x_w) - z_w. */
+static ALWAYS_INLINE double
+wheelset_delta(const struct train *tr, const double *y, size_t k)
+{
+	return tr->delta0[k] + irregularity_at_unchecked(tr->irr, y[tr->o_wx + k]) - y[tr->o_wz + k];
+}
+
 /*
  * The contacts of wheelsets [K0, K1) into the scratch arrays: normal
- * force s_cn, creep force s_cf.  The irregularity's look-up one at a time
- * (a table index), then the forces over all wheelsets as vectors in the
- * creep law's rolling form; a wheelset in real slip, where that form does
+ * force s_cn, creep force s_cf (the compressions first, then the forces),
+ * over all wheelsets as vectors in the creep law's rolling form; a wheelset in real slip, where that form does
  * not hold, again alone with the general one: the same bits as one at a
  * time.
  */
 static ALWAYS_INLINE void
 wheelset_contacts(const struct train *tr, const double *y, size_t k0, size_t k1)
 {
-	const double *restrict wx = y + tr->o_wx, *restrict wz = y + tr->o_wz;
 	const double *restrict vwx = y + tr->o_v + tr->o_wx, *restrict om = y + tr->o_om;
 	double *restrict nrm = tr->s_cn, *restrict fc = tr->s_cf, *restrict large = tr->s_cl;
 	double nlarge = 0.0;
 	size_t k;
 
+	SIMD_LOOP
 	for (k = k0; k < k1; k++)
-		nrm[k] = tr->delta0[k] + irregularity_at_unchecked(tr->irr, wx[k]) - wz[k];
+		nrm[k] = wheelset_delta(tr, y, k);
 	SIMD_SUM(nlarge)
 	for (k = k0; k < k1; k++) {
 		double lg = 0.0, n;
@@ -305,8 +311,7 @@ wheelset_contacts(const struct train *tr, const double *y, size_t k0, size_t k1)
 	}
 	for (k = k0; nlarge != 0.0 && k < k1; k++)
 		if (large[k] != 0.0)
-			fc[k] = wheelset_contact(tr, k, tr->delta0[k] +
-			    irregularity_at_unchecked(tr->irr, wx[k]) - wz[k], vwx[k], om[k],
+			fc[k] = wheelset_contact(tr, k, wheelset_delta(tr, y, k), vwx[k], om[k],
 			    &nrm[k], 0, NULL);
 }
 
