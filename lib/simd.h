@@ -22,6 +22,10 @@
 #if defined(_OPENMP)
 #define SIMD_LOOP SIMD_PRAGMA(omp simd)
 #define SIMD_SUM(v) SIMD_PRAGMA(omp simd reduction(+: v))
+#elif defined(__GNUC__) && !defined(__clang__)
+/* without OpenMP (make OPENMP=): no dependence between iterations */
+#define SIMD_LOOP SIMD_PRAGMA(GCC ivdep)
+#define SIMD_SUM(v) SIMD_PRAGMA(GCC ivdep)
 #else
 #define SIMD_LOOP
 #define SIMD_SUM(v)
