@@ -57,10 +57,13 @@ track_finish(struct track *t)
 	t->cell_row = calloc(t->ncell, sizeof *t->cell_row);
 	if (!t->cell_row)
 		return -1;
+	/*
+	 * Cell c starts at the rows every position in it has passed: those
+	 * whose start falls in an earlier cell by track_row's own rounding
+	 * (monotone), so its forward scan ends on the exact row.
+	 */
 	for (c = 0; c < t->ncell; c++) {
-		double xc = t->x_m[0] + c * t->cell_m;
-
-		while (r + 2 < t->n && t->x_m[r + 1] <= xc)
+		while (r + 2 < t->n && (size_t)((t->x_m[r + 1] - t->x_m[0]) * t->inv_cell) < c)
 			r++;
 		t->cell_row[c] = r;
 	}

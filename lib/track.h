@@ -42,7 +42,8 @@ void track_free(struct track *t);
 static inline double track_start_m(const struct track *t) { return t->x_m[0]; }
 static inline double track_end_m(const struct track *t) { return t->x_m[t->n - 1]; }
 
-/* Row holding position X_M (clamped to the track). */
+/* Row holding position X_M (clamped to the track): x_m[r] <= X_M < x_m[r + 1]
+ * exactly, the cell index being built with this rounding (track.c). */
 static inline size_t
 track_row(const struct track *t, double x_m)
 {
@@ -57,9 +58,6 @@ track_row(const struct track *t, double x_m)
 	r = t->cell_row[c];
 	while (r + 2 < t->n && t->x_m[r + 1] <= x_m)
 		r++;
-	/* the cell's start and P round apart: x_m[r] <= X_M exactly too */
-	while (r > 0 && t->x_m[r] > x_m)
-		r--;
 	return r;
 }
 

@@ -162,7 +162,7 @@ train_init(struct train *tr, int model, const struct model_params *p,
  * trains (not an indexed load), so the loop runs on vectors.
  */
 _Static_assert(PARAMS_NTYPES == 2, "train_tb_range selects between two vehicle types");
-static ALWAYS_INLINE void
+static VEC_CLONES void
 train_tb_range(const struct train *tr, const double *y, double *out, int c0, int c1)
 {
 	const double *restrict v = y + tr->o_v;   /* body (lumped: car) speeds */
@@ -203,11 +203,10 @@ static inline double
 coupler_force(const struct train *tr, const struct draftgear_coef *dg, int c, double e, double de)
 {
 	double f = draftgear_pair_force(dg, e, de);
-	/* compression only: the push while the faces touch; selects, for vectors */
+	/* compression only: the push while the faces touch (selects, for vectors) */
 	int push_only = (c == tr->end_coupler) & (tr->end_mode == TRAIN_COUPLER_COMPRESSION_ONLY);
-	double push = ((e < 0.0) & (f < 0.0)) ? f : 0.0;
 
-	return push_only ? push : f;
+	return push_only ? (((e < 0.0) & (f < 0.0)) ? f : 0.0) : f;
 }
 
 /*

@@ -187,6 +187,39 @@ main(void)
 	near("curving resistance at 1500 m (R 1200)", t.curve_per_weight[track_row(&t, 1500)],
 	    650.0 / 1145 / 1000, 1e-15, 0);
 	track_free(&t);
+
+	/*
+	 * The row is exact on a section's bounds however the cell index rounds:
+	 * a track starting at 12.34 m has a cell (1 m) starting at 12.34 + 48,
+	 * also a section start, and the position just below it computes to
+	 * cell 48 (12.34 + 48 - ulp - 12.34 rounds to 48).  x_m[r] <= x <
+	 * x_m[r + 1] exactly (0 tolerance) one and two ulps around every bound.
+	 */
+	{
+		double xs[4] = { 12.34, 12.34 + 48.0, 500.0, 1000.0 }, gs[4] = { 0, 1, 2, 0 };
+		double rs[4] = { 0, 0, 0, 0 };
+		int bad = 0, b, u;
+
+		if (track_from_arrays(&t, 4, xs, gs, rs, err, sizeof err) < 0) {
+			fprintf(stderr, "%s\n", err);
+			return 1;
+		}
+		for (b = 1; b < 3; b++)
+			for (u = -2; u <= 2; u++) {
+				double xq = xs[b];
+				size_t row;
+				int k;
+
+				for (k = 0; k < (u < 0 ? -u : u); k++)
+					xq = nextafter(xq, u < 0 ? -INFINITY : INFINITY);
+				row = track_row(&t, xq);
+				bad += !(t.x_m[row] <= xq && xq < t.x_m[row + 1]);
+			}
+		near("track rows off their section, 2 ulps around the bounds", bad, 0, 0, 0);
+		near("track row 1 ulp below the cell-aligned start 60.34 m",
+		    (double)track_row(&t, nextafter(xs[1], 0.0)), 0, 0, 0);
+		track_free(&t);
+	}
 	printf("%d failure(s)\n", failures);
 	return failures ? 1 : 0;
 }
