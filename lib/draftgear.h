@@ -56,33 +56,49 @@ int draftgear_check(const struct draftgear_params *p, const char **why);
 
 /*
  * Loading-curve force (N) of one gear at deflection magnitude AD_M >= 0.
- * The table's segment by selects, not an indexed load, so that a loop
- * over couplers runs on vectors (GCC does not gather from the table).
+ * SEL (a constant where it is inlined) = 1 picks the table's segment by
+ * selects, not an indexed load, so that a loop over couplers runs on
+ * vectors (GCC does not gather from the table); 0 indexes (cheaper in
+ * scalar code).  The same segment, so the same value, either way.
  */
 _Static_assert(DRAFTGEAR_NPOINTS == 6, "draftgear_loading selects among 5 segments");
 static inline double
-draftgear_loading(const struct draftgear_coef *c, double ad_m)
+draftgear_loading_sel(const struct draftgear_coef *c, double ad_m, int sel)
 {
 	double dt = ad_m < c->d_end ? ad_m : c->d_end;
 	double pos = dt * c->inv_step;
 	int i = (int)pos;
-	double over = ad_m - c->d_end, f = c->f[0], slope = c->slope[0];
+	double over = ad_m - c->d_end, f, slope;
 
 	i = i > DRAFTGEAR_NPOINTS - 2 ? DRAFTGEAR_NPOINTS - 2 : i;
-	f = i >= 1 ? c->f[1] : f;
-	slope = i >= 1 ? c->slope[1] : slope;
-	f = i >= 2 ? c->f[2] : f;
-	slope = i >= 2 ? c->slope[2] : slope;
-	f = i >= 3 ? c->f[3] : f;
-	slope = i >= 3 ? c->slope[3] : slope;
-	f = i >= 4 ? c->f[4] : f;
-	slope = i >= 4 ? c->slope[4] : slope;
+	if (sel) {
+		f = c->f[0];
+		slope = c->slope[0];
+		f = i >= 1 ? c->f[1] : f;
+		slope = i >= 1 ? c->slope[1] : slope;
+		f = i >= 2 ? c->f[2] : f;
+		slope = i >= 2 ? c->slope[2] : slope;
+		f = i >= 3 ? c->f[3] : f;
+		slope = i >= 3 ? c->slope[3] : slope;
+		f = i >= 4 ? c->f[4] : f;
+		slope = i >= 4 ? c->slope[4] : slope;
+	} else {
+		f = c->f[i];
+		slope = c->slope[i];
+	}
 	return f + (pos - i) * slope + c->stop_k * (over > 0.0 ? over : 0.0);
 }
 
-/* Force (N, tension positive) of one gear at deflection D_M and rate V_MPS. */
 static inline double
-draftgear_force(const struct draftgear_coef *c, double d_m, double v_mps)
+draftgear_loading(const struct draftgear_coef *c, double ad_m)
+{
+	return draftgear_loading_sel(c, ad_m, 0);
+}
+
+/* Force (N, tension positive) of one gear at deflection D_M and rate
+ * V_MPS; SEL as in draftgear_loading_sel. */
+static inline double
+draftgear_force_sel(const struct draftgear_coef *c, double d_m, double v_mps, int sel)
 {
 	double ad = fabs(d_m);
 	double u = d_m >= 0.0 ? v_mps : -v_mps;      /* d|d|/dt */
@@ -90,15 +106,28 @@ draftgear_force(const struct draftgear_coef *c, double d_m, double v_mps)
 	double f;
 
 	w = w < 0.0 ? 0.0 : (w > 1.0 ? 1.0 : w);
-	f = draftgear_loading(c, ad) * (c->unload + (1.0 - c->unload) * w);
+	f = draftgear_loading_sel(c, ad, sel) * (c->unload + (1.0 - c->unload) * w);
 	return copysign(f, d_m) + c->damping * v_mps;
 }
 
-/* Force of a connection (two gears in series) at face distance E_M, rate V. */
+/* Force of a connection (two gears in series) at face distance E_M, rate
+ * V; SEL as in draftgear_loading_sel. */
+static inline double
+draftgear_pair_force_sel(const struct draftgear_coef *c, double e_m, double v_mps, int sel)
+{
+	return draftgear_force_sel(c, 0.5 * e_m, 0.5 * v_mps, sel);
+}
+
+static inline double
+draftgear_force(const struct draftgear_coef *c, double d_m, double v_mps)
+{
+	return draftgear_force_sel(c, d_m, v_mps, 0);
+}
+
 static inline double
 draftgear_pair_force(const struct draftgear_coef *c, double e_m, double v_mps)
 {
-	return draftgear_force(c, 0.5 * e_m, 0.5 * v_mps);
+	return draftgear_pair_force_sel(c, e_m, v_mps, 0);
 }
 
 /*

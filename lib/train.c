@@ -197,12 +197,14 @@ train_tb_cars(const struct train *tr, const double *y, double *out)
 
 /*
  * Coupler force (tension positive) from face distance E and its rate DE,
- * the draft gears' table DG (tr->dg, or a copy of it).
+ * the draft gears' table DG (tr->dg, or a copy of it); SEL = 1 in vector
+ * loops (draftgear_loading_sel).
  */
 static inline double
-coupler_force(const struct train *tr, const struct draftgear_coef *dg, int c, double e, double de)
+coupler_force(const struct train *tr, const struct draftgear_coef *dg, int c, double e, double de,
+    int sel)
 {
-	double f = draftgear_pair_force(dg, e, de);
+	double f = draftgear_pair_force_sel(dg, e, de, sel);
 	/* compression only: the push while the faces touch (selects, for vectors) */
 	int push_only = (c == tr->end_coupler) & (tr->end_mode == TRAIN_COUPLER_COMPRESSION_ONLY);
 
@@ -241,7 +243,7 @@ rhs_lumped(const struct train *tr, const double *y, double *dydt)
 	}
 	for (i = 0; i + 1 < n; i++) {
 		double e = (x[i] - tr->half_len[i]) - (x[i + 1] + tr->half_len[i + 1]);
-		double f = coupler_force(tr, &tr->dg, i, e, v[i] - v[i + 1]);
+		double f = coupler_force(tr, &tr->dg, i, e, v[i] - v[i + 1], 0);
 
 		dv[i] -= f;
 		dv[i + 1] += f;
@@ -589,7 +591,7 @@ rhs_2d_couplers(const struct train *tr, const double *y, double *dydt)
 		double e = (bx[i] - hl[i] - hc[i] * bth[i]) - (bx[i + 1] + hl[i + 1] - hc[i + 1] * bth[i + 1]);
 		double de = (vbx[i] - hc[i] * vbth[i]) - (vbx[i + 1] - hc[i + 1] * vbth[i + 1]);
 
-		fc[i + 1] = coupler_force(tr, &dg, i, e, de);
+		fc[i + 1] = coupler_force(tr, &dg, i, e, de, 1);
 	}
 	SIMD_LOOP
 	for (i = 0; i < n; i++) {
@@ -1357,7 +1359,7 @@ train_coupler_force(const struct train *tr, const double *y, int c)
 	double de = (train_car_v(tr, y, c) - tr->h_coupler_b[c] * body_vth(tr, y, c)) -
 	    (train_car_v(tr, y, c + 1) - tr->h_coupler_b[c + 1] * body_vth(tr, y, c + 1));
 
-	return coupler_force(tr, &tr->dg, c, train_coupler_deflection(tr, y, c), de);
+	return coupler_force(tr, &tr->dg, c, train_coupler_deflection(tr, y, c), de, 0);
 }
 
 double

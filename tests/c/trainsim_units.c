@@ -58,6 +58,17 @@ main(void)
 	    draftgear_force(&dg, -0.025, 0.0), -0.8 * 100e3, 1e-12, 0);
 	near("pair (two in series) at 50 mm, 0.2 m/s = one gear at 25 mm, 0.1 m/s",
 	    draftgear_pair_force(&dg, 0.050, 0.2), draftgear_force(&dg, 0.025, 0.1), 1e-15, 0);
+	{
+		/* The vector loops' form (selects) is the indexed one, segment by
+		 * segment, on the stop and in compression: equal bits. */
+		double dd, worst = 0.0;
+
+		for (dd = -0.2; dd <= 0.2; dd += 1e-4)
+			worst += draftgear_pair_force_sel(&dg, dd, 0.01, 1) !=
+			    draftgear_pair_force_sel(&dg, dd, 0.01, 0);
+		near("draft gear by selects = by index, 4001 deflections (count differing)",
+		    worst, 0.0, 0, 0);
+	}
 	near("pair at rest: deflection for 80 kN inverts the rest force",
 	    draftgear_pair_force(&dg, draftgear_pair_deflection_at_rest(&dg, 80e3), 0.0),
 	    80e3, 1e-9, 0);
