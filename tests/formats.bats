@@ -23,7 +23,9 @@ setup_file() {
 	"$bin/trainsim" --track "$top/data/track-synthetic.csv" "$d/gapref-exp-couple.csv" >"$d/trainsim-couple.csv" 2>/dev/null
 	"$bin/trainsim" --track "$top/data/track-synthetic.csv" "$d/gapref-exp-decouple.csv" >"$d/trainsim-decouple.csv" 2>/dev/null
 	"$bin/trainsim" --full --duration 5 "$d/gapref-exp-couple.csv" >"$d/trainsim-full.csv" 2>/dev/null
-	"$bin/trainsim" --model lumped --full "$d/gapref-tanh-couple.csv" >"$d/trainsim-lumped.csv" 2>/dev/null
+	# 10 rows a second: every column of --full (82) still, a tenth of the
+	# rows (gnuplot reads the file twice a column: 40 s at 100 Hz)
+	"$bin/trainsim" --model lumped --full --rate 10 "$d/gapref-tanh-couple.csv" >"$d/trainsim-lumped.csv" 2>/dev/null
 	"$bin/trainsim" --train single --duration 5 >"$d/trainsim-single.csv" 2>/dev/null
 	"$bin/trainsim" --train coupled --duration 5 >"$d/trainsim-coupled.csv" 2>/dev/null
 	"$bin/metrics" "$d/gapref-tanh-couple.csv" >"$d/metrics-gapref.csv"
