@@ -773,7 +773,7 @@ solve_stiff_range(const struct train *tr, double a, double *y, const double *gue
 {
 	size_t k;
 	const size_t oz = tr->o_wz, ovz = tr->o_v + tr->o_wz, ovx = tr->o_v + tr->o_wx;
-	const size_t oom = tr->o_om, ox = tr->o_wx;
+	const size_t oom = tr->o_om;
 	double *restrict nrm = tr->s_nrm, *restrict sq = tr->s_sq, *restrict d0 = tr->s_d0;
 	double *restrict u = tr->s_u, *restrict du = tr->s_du, *restrict dr = tr->s_dr;
 	double *restrict large = tr->s_large;
@@ -791,8 +791,7 @@ solve_stiff_range(const struct train *tr, double a, double *y, const double *gue
 	 */
 	SIMD_LOOP
 	for (k = k0; k < k1; k++)
-		d0[k] = tr->delta0[k] + irregularity_at_unchecked(tr->irr, y[ox + k]) - y[oz + k] -
-		    a * y[ovz + k];      /* A */
+		d0[k] = wheelset_delta(tr, y, k) - a * y[ovz + k];      /* A */
 	SIMD_LOOP
 	for (k = k0; k < k1; k++) {
 		double dg = sq[k] * sq[k];   /* the wheelset's last compression (0 at first) */
@@ -1410,6 +1409,11 @@ states_finite(const double *y, size_t n)
 	return bad == 0.0;
 }
 
+/* train_check's bounds of a diverged 2D state (its messages spell them). */
+#define CHECK_Z_M 0.05
+#define CHECK_TH_RAD 0.05
+#define CHECK_CREEPAGE 0.5
+
 /*
  * The 2D bodies' checks of train_check at once, as vector loops (every
  * step runs them): 1 when every body passes, else 0 and train_check
@@ -1427,13 +1431,14 @@ bodies_plausible(const struct train *tr, const double *y)
 
 	SIMD_SUM(bad)
 	for (i = 0; i < n; i++)
-		bad += fabs(bz[i]) < 0.05 && fabs(bth[i]) < 0.05 ? 0.0 : 1.0;
+		bad += fabs(bz[i]) < CHECK_Z_M && fabs(bth[i]) < CHECK_TH_RAD ? 0.0 : 1.0;
 	SIMD_SUM(bad)
 	for (i = 0; i < 2 * n; i++)
-		bad += fabs(fz[i]) < 0.05 && fabs(fth[i]) < 0.05 ? 0.0 : 1.0;
+		bad += fabs(fz[i]) < CHECK_Z_M && fabs(fth[i]) < CHECK_TH_RAD ? 0.0 : 1.0;
 	SIMD_SUM(bad)
 	for (i = 0; i < 4 * n; i++)
-		bad += fabs(wz[i]) < 0.05 && fabs((om[i] * tr->r[i] - vw[i]) / vw[i]) < 0.5 ?
+		bad += fabs(wz[i]) < CHECK_Z_M &&
+		    fabs((om[i] * tr->r[i] - vw[i]) / vw[i]) < CHECK_CREEPAGE ?
 		    0.0 : 1.0;
 	return bad == 0.0;
 }
@@ -1526,7 +1531,7 @@ train_check(const struct train *tr, const double *y, char *err, size_t errlen)
 	if (bodies_plausible(tr, y))
 		return 0;
 	for (i = 0; i < n; i++) {
-		const double lim_z = 0.05, lim_th = 0.05;
+		const double lim_z = CHECK_Z_M, lim_th = CHECK_TH_RAD;
 
 		CHECK(fabs(y[tr->o_bz + (size_t)i]) < lim_z, "car %d: body z_m = %.6g: "
 		    "beyond 0.05 m (diverged)", i + 1, y[tr->o_bz + (size_t)i]);
@@ -1547,7 +1552,7 @@ train_check(const struct train *tr, const double *y, char *err, size_t errlen)
 
 			CHECK(fabs(y[tr->o_wz + w]) < lim_z, "car %d: wheelset %d z_m = %.6g: "
 			    "beyond 0.05 m (diverged)", i + 1, k + 1, y[tr->o_wz + w]);
-			CHECK(fabs(s) < 0.5, "car %d: wheelset %d creepage = %.6g: beyond "
+			CHECK(fabs(s) < CHECK_CREEPAGE, "car %d: wheelset %d creepage = %.6g: beyond "
 			    "0.5 (diverged)", i + 1, k + 1, s);
 		}
 	}
