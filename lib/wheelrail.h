@@ -56,7 +56,7 @@ struct wheelrail_params {
  * bit or so) instead of the general atan and exp: always while rolling.
  */
 #define WHEELRAIL_ATAN_SMALL 0.03
-#define WHEELRAIL_EXP_SMALL 1e-3
+#define WHEELRAIL_EXP_SMALL 1e-2
 /* Added to v*mu*sqrt(delta) so that no contact (delta = 0) divides by a
  * number, not zero: eps is then finite and F = 0 exactly (N = 0).  Its
  * cube is still a normal double (the creep law's one division). */
@@ -72,12 +72,14 @@ wheelrail_atan_small(double x)
 	return x * (1.0 - z * (1.0 / 3.0 - z * (1.0 / 5.0 - z * (1.0 / 7.0 - z * (1.0 / 9.0)))));
 }
 
-/* exp(-x) for 0 <= x < WHEELRAIL_EXP_SMALL: the Taylor polynomial to x^4,
- * exact to 1e-16. */
+/* exp(-x) for 0 <= x < WHEELRAIL_EXP_SMALL: the Taylor polynomial to x^6,
+ * truncation x^7/7! < 2e-18 (the rolling wheelset's B*|slip| reaches a few
+ * 1e-3 under traction, so the series covers it without a call to exp). */
 static ALWAYS_INLINE double
 wheelrail_expm_small(double x)
 {
-	return 1.0 - x * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0))));
+	return 1.0 - x * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0 -
+	    x * (1.0 / 120.0 - x * (1.0 / 720.0))))));
 }
 
 /*

@@ -138,6 +138,22 @@ main(void)
 		    -wheelrail_creep(&wr, n0, sq, v, v * (1 + 1e-4)), 1e-12, 0);
 		near("Cephes atan vs libm at 0.7, 3, -20", wheelrail_atan(0.7) + wheelrail_atan(3) +
 		    wheelrail_atan(-20), atan(0.7) + atan(3) + atan(-20), 1e-15, 0);
+		/* The series for exp(-B*w) below WHEELRAIL_EXP_SMALL (1e-2) against
+		 * libm, 1001 points: within 2 ulp of 1 (truncation 2e-18 plus
+		 * Horner's rounding). */
+		{
+			double worst = 0.0;
+			int i;
+
+			for (i = 0; i <= 1000; i++) {
+				double xe = WHEELRAIL_EXP_SMALL * i / 1000.0 * (i == 1000 ? 0.999999 : 1.0);
+				double e = fabs(wheelrail_expm_small(xe) - exp(-xe)) / exp(-xe);
+
+				worst = e > worst ? e : worst;
+			}
+			near("exp series vs libm on [0, 1e-2): worst relative error", worst, 0.0,
+			    0, 4.5e-16);
+		}
 	}
 	/*
 	 * The creep law's derivatives (the stage solves' Jacobian) against
@@ -149,10 +165,11 @@ main(void)
 	 */
 	{
 		double sq = sqrt(pow(n0 / (2 * 8.5e10), 2.0 / 3.0));
-		double cr[4] = { 1e-5, -1e-5, 0.2, -0.2 };
+		/* 3e-4: B*|slip| = 4e-3, traction's creepage, inside the series */
+		double cr[6] = { 1e-5, -1e-5, 0.2, -0.2, 3e-4, -3e-4 };
 		int j;
 
-		for (j = 0; j < 4; j++) {
+		for (j = 0; j < 6; j++) {
 			double omr = v * (1 + cr[j]), hh = 1e-6 * fabs(omr - v), dfo, dfv, large = 0.0;
 			double fj = wheelrail_creep_jac(&wr, n0, sq, v, omr, &dfo, &dfv);
 			char what[96];
