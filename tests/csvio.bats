@@ -70,6 +70,13 @@ setup() {
 	assert_output --regexp '^[0-9]+ special and [0-9]+ random values: 0 not the same double as %.17g, 0 not shortest, 0 not nearest, 0 bad form; [0-9]+ shorter than the %.Pg loop.s$'
 }
 
+@test "csvio: numbers read as strtod reads them, fast path or not (1e6 of each random kind + special)" {
+	# Oracle: strtod alone (the reader before Clinger's fast path);
+	# tests/c/numparse_check.c says which strings.  Same status, same bits.
+	run -0 "$TBIN/numparse_check" 1000000 777
+	assert_output --regexp '^[0-9]+ strings: 0 not as strtod$'
+}
+
 @test "csvio: the textual form of numbers (numfmt.h): thresholds, -0, integers" {
 	printf 'x\n0.1\n5000\n-0\n-2.5e-300\n4.9406564584124654e-324\n1.7976931348623157e+308\n123456789012345678\n1e16\n1e17\n0.0001\n0.00001\n9007199254740993\n2.2250738585072014e-308\n100\n' > "$BATS_TEST_TMPDIR/in.csv"
 	run -0 "$CAT" -n "$BATS_TEST_TMPDIR/in.csv"
