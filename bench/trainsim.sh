@@ -78,18 +78,25 @@ best 1800 "$REPEAT" --train coupled --model lumped --integrator ark4
 row lumped 1800 0
 pair "214-car 2D, level straight track" 180 60 --train single --cars 214 --start-m 6000
 
-# 214 cars on 2 threads (OpenMP, passive waits): CPU and wall clock of
-# one 30 s run each, the output compared byte for byte.
+# 214 cars on 2 threads: CPU and wall clock of one 30 s run each, with
+# the OpenMP threads waiting passively (asleep: what a loaded machine
+# needs) and actively (spinning), the output compared byte for byte.
 echo "214-car 2D, 30 s, --threads 1 and 2 (wall clock needs 2 free cores):"
-for th in 1 2; do
-	OMP_WAIT_POLICY=passive /usr/bin/time -f '%U %S %e' -o "$tmp/time" "$BIN/trainsim" \
+for run in 1:passive 2:passive 2:active; do
+	th=${run%%:*} pol=${run#*:}
+	OMP_WAIT_POLICY=$pol /usr/bin/time -f '%U %S %e' -o "$tmp/time" "$BIN/trainsim" \
 	    --duration 30 --train single --cars 214 --start-m 6000 --threads "$th" >"$tmp/th$th.csv"
-	awk -v th="$th" '{ printf "  threads %d: cpu %.2f s, wall %.2f s = %.0fx real time\n",
-	    th, $1 + $2, $3, 30 / ($3 > 0.01 ? $3 : 0.01) }' "$tmp/time"
 	[ "$th" = 1 ] && cp "$tmp/time" "$tmp/time1"
+	awk -v th="$th" -v pol="$pol" -v w1="$(awk '{ print $3 }' "$tmp/time1")" '{
+	    w = $3 > 0.01 ? $3 : 0.01
+	    printf "  threads %d (%s waits): cpu %.2f s, wall %.2f s = %.0fx real time", th, pol, $1 + $2, $3, 30 / w
+	    if (th > 1) printf ", speed-up (wall) %.2f", w1 / w
+	    printf "\n" }' "$tmp/time"
+	if [ "$th" != 1 ]; then
+		cmp -s "$tmp/th1.csv" "$tmp/th$th.csv" && echo "  same bytes as 1 thread: yes" ||
+		    echo "  same bytes as 1 thread: NO"
+	fi
 done
-awk -v w1="$(awk '{ print $3 }' "$tmp/time1")" '{ printf "  speed-up (wall) %.2f; same bytes: ", w1 / ($3 > 0.01 ? $3 : 0.01) }' "$tmp/time"
-cmp -s "$tmp/th1.csv" "$tmp/th2.csv" && echo yes || echo NO
 
 # The coupling pipeline (d0calc | gapref | trainsim | metrics, tanh, 2D, the
 # disturbances at their defaults), all four processes' CPU time, best of REPEAT.

@@ -163,8 +163,8 @@ wheelrail_creep_core(const struct wheelrail_coef *c, double n_N, double sqrt_del
 	double slip = omega_r_mps - v_mps;          /* slip velocity, m/s */
 	double w = fabs(slip);
 	double bw = c->mu_b * w;
-	/* exp(-B*w): below 1e-3 (always while rolling, creepage < 5e-5) the
-	 * Taylor polynomial; exp only in real slip. */
+	/* exp(-B*w): below WHEELRAIL_EXP_SMALL (while rolling, creepage up to
+	 * about 7e-4 at 80 km/h) the Taylor polynomial; exp only in real slip. */
 	double ex = small || bw < WHEELRAIL_EXP_SMALL ? wheelrail_expm_small(bw) : exp(-bw);
 	double mu = c->mu0 * ((1.0 - c->mu_a) * ex + c->mu_a);
 	/* eps = K*|s|/(mu*sqrt(delta)) = P/D with |s| = w/v, and kA*eps/(1 +
