@@ -10,6 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "ode.h"
 #include "simd.h"
 
@@ -235,30 +239,131 @@ add_terms(const double **g, double *c, int m, double *const *f, const double *w,
 }
 
 /*
- * Y = Y0 + H*sum_j WE[j]*FE[j] + H*sum_j WI[j]*FI[j], j < NJ, the implicit
- * terms only in the system's ranges (sorted, disjoint: train.h's layout),
- * one pass over the state: the explicit terms everywhere, then the
- * implicit ones, zero weights skipped, the same order for every entry.
+ * Y = Y0 + H*sum_j WE[j]*FE[j] + H*sum_j WI[j]*FI[j], j < NJ, over the
+ * entries [LO, HI), the implicit terms only in the system's ranges
+ * (sorted, disjoint: train.h's layout): the explicit terms everywhere,
+ * then the implicit ones, zero weights skipped, the same order for every
+ * entry, so any split of [0, dim) gives the same bits.
  */
 static void
 stage_sum(double *y, const double *y0, const struct ode_ark *s, const struct ode_imex_system *sys,
-    const double *we, const double *wi, int nj, double h)
+    const double *we, const double *wi, int nj, double h, size_t lo, size_t hi)
 {
 	const double *g[ODE_ARK_MAXTERMS];
 	double c[ODE_ARK_MAXTERMS];
 	int me = add_terms(g, c, 0, s->fe, we, nj, h), mi = add_terms(g, c, me, s->fi, wi, nj, h);
-	size_t at = 0;
+	size_t at = lo;
 	int k;
 
 	for (k = 0; k < sys->nranges; k++) {
-		size_t lo = sys->range_lo[k], hi = lo + sys->range_len[k];
+		size_t rlo = sys->range_lo[k], rhi = rlo + sys->range_len[k];
 
-		combine(y, y0, g, c, me, at, lo);
-		combine(y, y0, g, c, mi, lo, hi);
-		at = hi;
+		rlo = rlo > lo ? rlo : lo;
+		rhi = rhi < hi ? rhi : hi;
+		if (rlo >= rhi)
+			continue;
+		combine(y, y0, g, c, me, at, rlo);
+		combine(y, y0, g, c, mi, rlo, rhi);
+		at = rhi;
 	}
-	combine(y, y0, g, c, me, at, s->dim);
+	combine(y, y0, g, c, me, at, hi);
 }
+
+/* DST = SRC over [LO, HI) intersected with the implicit ranges. */
+static void
+copy_implicit(double *dst, const double *src, const struct ode_imex_system *sys, size_t lo,
+    size_t hi)
+{
+	int k;
+
+	for (k = 0; k < sys->nranges; k++) {
+		size_t rlo = sys->range_lo[k], rhi = rlo + sys->range_len[k];
+
+		rlo = rlo > lo ? rlo : lo;
+		rhi = rhi < hi ? rhi : hi;
+		if (rlo < rhi)
+			memcpy(dst + rlo, src + rlo, (rhi - rlo) * sizeof *dst);
+	}
+}
+
+#ifdef _OPENMP
+/* The lowest thread's non-zero status of NTH in RC, or 0. */
+static int
+team_status(const int *rc, int nth)
+{
+	int j;
+
+	for (j = 0; j < nth; j++)
+		if (rc[j] != 0)
+			return rc[j];
+	return 0;
+}
+
+/*
+ * ode_ark_step on the system's team (ode.h): one parallel region, a
+ * barrier after each stage's solve and before the last combination (a
+ * failed step leaves Y as it was).  RC[i][th]: thread th's status of the
+ * evaluation before stage i's solve and of that solve (RC[s]: the last
+ * evaluation).
+ */
+static int
+ark_step_team(struct ode_ark *s, const struct ode_imex_system *sys, double t, double h,
+    double *y, const double *fe1, const double *fi1)
+{
+	int (*rcs)[ODE_TEAM_MAX] = s->team_rc;
+	const struct ark_tableau *tb = s->tab;
+	int nth = sys->nthreads < ODE_TEAM_MAX ? sys->nthreads : ODE_TEAM_MAX;
+	int reached = tb->s, status = 0;
+
+#pragma omp parallel num_threads(nth)
+	{
+		int th = omp_get_thread_num(), nt = omp_get_num_threads(), i, j, r = 0;
+		size_t lo[ODE_TEAM_RANGES], len[ODE_TEAM_RANGES];
+		int nr = sys->owned(th, nt, lo, len, ODE_TEAM_RANGES, sys->params);
+
+		if (fe1) {
+			for (j = 0; j < nr; j++) {
+				memcpy(s->fe[0] + lo[j], fe1 + lo[j], len[j] * sizeof *fe1);
+				copy_implicit(s->fi[0], fi1, sys, lo[j], lo[j] + len[j]);
+			}
+		} else
+			r = sys->rhs_team(t, y, s->fe[0], s->fi[0], th, nt, sys->params);
+		for (i = 1; i < tb->s; i++) {
+			double *yi = s->ys[i & 1], ti = t + tb->c[i] * h;
+
+			for (j = 0; j < nr; j++)
+				stage_sum(yi, y, s, sys, tb->ae[i], tb->ai[i], i, h, lo[j], lo[j] + len[j]);
+			if (r == 0)
+				r = sys->solve_team(ti, h * tb->gamma, yi, s->fi[i - 1], s->fi[i], th, nt,
+				    sys->params);
+			rcs[i][th] = r;
+#pragma omp barrier
+			if ((r = team_status(rcs[i], nt)) != 0) {
+				if (th == 0) {
+					reached = i;
+					status = r;
+				}
+				break;
+			}
+			r = sys->rhs_team(ti, yi, s->fe[i], NULL, th, nt, sys->params);
+		}
+		if (i == tb->s) {
+			rcs[i][th] = r;
+#pragma omp barrier
+			if ((r = team_status(rcs[i], nt)) == 0) {
+				for (j = 0; j < nr; j++)
+					stage_sum(y, y, s, sys, tb->b, tb->b, tb->s, h, lo[j], lo[j] + len[j]);
+			} else if (th == 0)
+				status = r;
+		}
+	}
+	/* The counts of the serial step, which stops at the same point. */
+	s->n_rhs += (fe1 ? 0 : 1) + (reached - 1);
+	s->n_solve += reached - 1;
+	s->stage = s->ys[(reached < tb->s ? reached : tb->s - 1) & 1];
+	return status;
+}
+#endif
 
 int
 ode_ark_step(struct ode_ark *s, const struct ode_imex_system *sys, double t, double h,
@@ -267,13 +372,15 @@ ode_ark_step(struct ode_ark *s, const struct ode_imex_system *sys, double t, dou
 	const struct ark_tableau *tb = s->tab;
 	size_t n = s->dim;
 	const double *guess = y, *guess_fi;
-	int i, k, rc;
+	int i, rc;
 
+#ifdef _OPENMP
+	if (sys->nthreads > 1 && sys->owned && sys->rhs_team && sys->solve_team)
+		return ark_step_team(s, sys, t, h, y, fe1, fi1);
+#endif
 	if (fe1) {
 		memcpy(s->fe[0], fe1, n * sizeof *fe1);
-		for (k = 0; k < sys->nranges; k++)
-			memcpy(s->fi[0] + sys->range_lo[k], fi1 + sys->range_lo[k],
-			    sys->range_len[k] * sizeof *fi1);
+		copy_implicit(s->fi[0], fi1, sys, 0, n);
 	} else {
 		if ((rc = sys->rhs(t, y, s->fe[0], s->fi[0], sys->params)) != 0)
 			return rc;
@@ -284,7 +391,7 @@ ode_ark_step(struct ode_ark *s, const struct ode_imex_system *sys, double t, dou
 		double *yi = s->ys[i & 1], ti = t + tb->c[i] * h;
 
 		/* Z_i: y_n plus the known stages, explicit and implicit. */
-		stage_sum(yi, y, s, sys, tb->ae[i], tb->ai[i], i, h);
+		stage_sum(yi, y, s, sys, tb->ae[i], tb->ai[i], i, h, 0, n);
 		s->stage = yi;
 		if ((rc = sys->solve(ti, h * tb->gamma, yi, guess, guess_fi, s->fi[i],
 		    sys->params)) != 0)
@@ -296,6 +403,6 @@ ode_ark_step(struct ode_ark *s, const struct ode_imex_system *sys, double t, dou
 		guess = yi;
 		guess_fi = s->fi[i];
 	}
-	stage_sum(y, y, s, sys, tb->b, tb->b, tb->s, h);
+	stage_sum(y, y, s, sys, tb->b, tb->b, tb->s, h, 0, n);
 	return 0;
 }

@@ -93,7 +93,31 @@ struct ode_imex_system {
 	int nranges;
 	size_t range_lo[ODE_IMEX_RANGES], range_len[ODE_IMEX_RANGES];
 	void *params;
+	/*
+	 * Optional: a step on NTHREADS > 1 OpenMP threads, one parallel
+	 * region a step (ode_ark_step then calls only these three).  OWNED
+	 * gives the entries thread TH of NTH owns (at most MAX ranges,
+	 * ascending, disjoint; over all threads every entry once).  Each
+	 * thread combines the stages in its own entries, then RHS_TEAM and
+	 * SOLVE_TEAM (the contracts of rhs and solve) compute fE, fI, the
+	 * stage equation's unknowns in its own entries only: RHS_TEAM may read
+	 * any entry of Y (a barrier after each stage's solve makes the stage
+	 * whole), SOLVE_TEAM only its own.  Each entry is combined as in the
+	 * serial step: the same bits for any NTHREADS.  Statuses: the lowest
+	 * thread's non-zero one, which is the serial step's first when the
+	 * ownership follows the order of the entries a status names.
+	 */
+	int nthreads;
+	int (*owned)(int th, int nth, size_t *lo, size_t *len, int max, void *params);
+	int (*rhs_team)(double t, const double *y, double *fe, double *fi, int th, int nth,
+	    void *params);
+	int (*solve_team)(double t, double a, double *y, const double *guess_fi, double *fi,
+	    int th, int nth, void *params);
 };
+
+/* The most ranges OWNED may give, the most threads of a team step. */
+#define ODE_TEAM_RANGES 32
+#define ODE_TEAM_MAX 256
 
 /* A method's tableau: s stages, row i of AE/AI holds a_ij (j < i), AI's
  * diagonal is GAMMA, both parts share B and C. */
@@ -114,6 +138,7 @@ struct ode_ark {
 	long n_solve;               /* stage equations solved */
 	const double *stage;        /* the last stage's state (after a failed step:
 	                               the one that failed) */
+	int team_rc[ODE_ARK_MAXSTAGES + 1][ODE_TEAM_MAX];   /* a team step's statuses */
 };
 
 /* METHOD: ODE_ARK3 or ODE_ARK4.  Returns 0, or -1 when out of memory. */

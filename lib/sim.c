@@ -137,7 +137,10 @@ sim_init(struct sim *s, const struct model_params *p, const struct consist *cons
 	if (train_init(&s->train, cfg->model, p, &s->consist, split, track, &s->irr,
 	    err, errlen) < 0)
 		goto fail;
-	s->train.threads = cfg->threads > 1 ? cfg->threads : 1;
+	if (train_set_threads(&s->train, cfg->model == TRAIN_MODEL_2D ? cfg->threads : 1) < 0) {
+		snprintf(err, errlen, "out of memory");
+		goto fail;
+	}
 	if (cfg->two_trains && cfg->gap_m > 0.0)
 		s->train.end_mode = TRAIN_COUPLER_COMPRESSION_ONLY;
 	if ((s->y = calloc(s->train.dim, sizeof *s->y)) == NULL ||
@@ -158,6 +161,11 @@ sim_init(struct sim *s, const struct model_params *p, const struct consist *cons
 	s->isys.dim = s->train.dim;
 	s->isys.params = &s->train;
 	train_imex_ranges(&s->train, &s->isys.nranges, s->isys.range_lo, s->isys.range_len);
+	/* 2D on several threads: one parallel region a step (lib/ode.h). */
+	s->isys.nthreads = s->train.threads;
+	s->isys.owned = train_team_owned;
+	s->isys.rhs_team = train_rhs_team;
+	s->isys.solve_team = train_solve_team;
 
 	/* Preset: the force that holds the speed (coupled: shared evenly by
 	 * the two trains, which both apply the leader's command). */

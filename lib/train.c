@@ -33,6 +33,22 @@ train_free(struct train *tr)
 #define TRAIN_ARRAY_FREE(type, name, per_car) free(tr->name); tr->name = NULL;
 	TRAIN_ARRAYS(TRAIN_ARRAY_FREE)
 #undef TRAIN_ARRAY_FREE
+	free(tr->s_fcpl_team);
+	tr->s_fcpl_team = NULL;
+}
+
+int
+train_set_threads(struct train *tr, int threads)
+{
+	size_t nth = threads > 1 ? (size_t)threads : 1;
+	double *buf = NULL;
+
+	if (nth > 1 && (buf = calloc(nth * ((size_t)tr->n + 1), sizeof *buf)) == NULL)
+		return -1;
+	free(tr->s_fcpl_team);
+	tr->s_fcpl_team = buf;
+	tr->threads = (int)nth;
+	return 0;
 }
 
 int
@@ -566,35 +582,38 @@ rhs_2d_cars(const struct train *tr, const double *y, double *dydt, double *fi,
 }
 
 /*
- * The couplers and the bodies' Newton: coupler c (faces at +-half length,
- * coupler height; moment -h_P*F_x) into s_fcpl[c + 1], all couplers as
- * vectors; then each body adds the coupler ahead of it and subtracts the
- * one behind (the order of one coupler at a time) and divides by its
- * mass and inertia.  Selects, not branches, at the train's ends.
+ * The couplers and the bodies' Newton for the bodies of cars [C0, C1):
+ * the couplers at their ends (c, between cars c and c + 1: faces at +-half
+ * length, coupler height; moment -h_P*F_x) into FC[c + 1], as vectors;
+ * then each body adds the coupler ahead of it and subtracts the one
+ * behind (the order of one coupler at a time) and divides by its mass and
+ * inertia.  Selects, not branches, at the train's ends.  A split of the
+ * cars computes a coupler between two parts in both (the same bits), each
+ * into its own FC.
  */
 static VEC_CLONES void
-rhs_2d_couplers(const struct train *tr, const double *y, double *dydt)
+rhs_2d_couplers(const struct train *tr, const double *y, double *dydt, double *restrict fc,
+    size_t c0, size_t c1)
 {
-	const int n = tr->n;
+	const size_t n = (size_t)tr->n;
 	const double *v = y + tr->o_v;
 	const double *restrict bx = y + tr->o_bx, *restrict bth = y + tr->o_bth;
 	const double *restrict vbx = v + tr->o_bx, *restrict vbth = v + tr->o_bth;
 	const double *restrict hc = tr->h_coupler_b, *restrict hl = tr->half_len;
 	double *restrict a = dydt + tr->o_v;
 	double *restrict Fbx = a + tr->o_bx, *restrict Fbz = a + tr->o_bz, *restrict Mb = a + tr->o_bth;
-	double *restrict fc = tr->s_fcpl;
 	const struct draftgear_coef dg = tr->dg;   /* a local copy: no store can alias it */
-	int i;
+	size_t i, k0 = c0 > 0 ? c0 - 1 : 0, k1 = c1 < n ? c1 : n - 1;
 
 	SIMD_LOOP
-	for (i = 0; i < n - 1; i++) {
+	for (i = k0; i < k1; i++) {
 		double e = (bx[i] - hl[i] - hc[i] * bth[i]) - (bx[i + 1] + hl[i + 1] - hc[i + 1] * bth[i + 1]);
 		double de = (vbx[i] - hc[i] * vbth[i]) - (vbx[i + 1] - hc[i + 1] * vbth[i + 1]);
 
-		fc[i + 1] = coupler_force(tr, &dg, i, e, de, 1);
+		fc[i + 1] = coupler_force(tr, &dg, (int)i, e, de, 1);
 	}
 	SIMD_LOOP
-	for (i = 0; i < n; i++) {
+	for (i = c0; i < c1; i++) {
 		double f = Fbx[i], m = Mb[i], f1 = f + fc[i], m1 = m - hc[i] * fc[i];
 
 		f = i > 0 ? f1 : f;
@@ -609,27 +628,56 @@ rhs_2d_couplers(const struct train *tr, const double *y, double *dydt)
 	}
 }
 
+/* The cars [C0, C1) of thread TH of NTH: the same split everywhere. */
+static void
+team_cars(const struct train *tr, int th, int nth, size_t *c0, size_t *c1)
+{
+	size_t n = (size_t)tr->n;
+
+	*c0 = n * (size_t)th / (size_t)nth;
+	*c1 = n * (size_t)(th + 1) / (size_t)nth;
+}
+
+/* The positions' derivatives of cars [C0, C1), their velocities: each of
+ * the 8 position blocks (train.h) in turn. */
+static void
+kinematics_cars(const struct train *tr, const double *y, double *dydt, size_t c0, size_t c1)
+{
+	static const int per[8] = { 1, 1, 1, 2, 2, 2, 4, 4 };
+	size_t at = 0, n = (size_t)tr->n;
+	int b;
+
+	for (b = 0; b < 8; b++) {
+		size_t m = (size_t)per[b];
+
+		memcpy(dydt + at + m * c0, y + tr->o_v + at + m * c0, m * (c1 - c0) * sizeof *dydt);
+		at += m * n;
+	}
+}
+
 static int
 rhs_2d(const struct train *tr, const double *y, double *dydt, double *fi, enum rhs_part part)
 {
 	const size_t n = (size_t)tr->n;
-	const double *v = y + tr->o_v;
-
-	/* Kinematics: the positions' derivatives are the velocities. */
-	memcpy(dydt, v, 17 * n * sizeof *dydt);
 
 #ifdef _OPENMP
 	if (tr->threads > 1) {
 #pragma omp parallel num_threads(tr->threads)
 		{
-			size_t nt = (size_t)omp_get_num_threads(), t = (size_t)omp_get_thread_num();
+			int nt = omp_get_num_threads(), t = omp_get_thread_num();
+			size_t c0, c1;
 
-			rhs_2d_cars(tr, y, dydt, fi, part, n * t / nt, n * (t + 1) / nt);
+			team_cars(tr, t, nt, &c0, &c1);
+			kinematics_cars(tr, y, dydt, c0, c1);
+			rhs_2d_cars(tr, y, dydt, fi, part, c0, c1);
+			rhs_2d_couplers(tr, y, dydt, tr->s_fcpl_team + (size_t)t * (n + 1), c0, c1);
 		}
-	} else
+		return 0;
+	}
 #endif
-		rhs_2d_cars(tr, y, dydt, fi, part, 0, n);
-	rhs_2d_couplers(tr, y, dydt);
+	kinematics_cars(tr, y, dydt, 0, n);
+	rhs_2d_cars(tr, y, dydt, fi, part, 0, n);
+	rhs_2d_couplers(tr, y, dydt, tr->s_fcpl, 0, n);
 	return 0;
 }
 
@@ -922,6 +970,64 @@ train_solve_stiff(double t, double a, double *y, const double *guess, const doub
 #endif
 	rc = solve_stiff_range(tr, a, y, guess_fi, fi, 0, nw);
 	return rc;
+}
+
+/*
+ * A team step (ode.h): thread TH of NTH owns the entries of its cars
+ * (team_cars) in each of the 17 per-car blocks of the layout (train.h:
+ * positions, velocities, spins), thread 0 also the two lag states.
+ */
+int
+train_team_owned(int th, int nth, size_t *lo, size_t *len, int max, void *ctx)
+{
+	static const int per[17] = { 1, 1, 1, 2, 2, 2, 4, 4, 1, 1, 1, 2, 2, 2, 4, 4, 4 };
+	const struct train *tr = ctx;
+	size_t c0, c1, at = 0, n = (size_t)tr->n;
+	int b, nr = 0;
+
+	team_cars(tr, th, nth, &c0, &c1);
+	for (b = 0; b < 17 && nr < max; b++) {
+		size_t m = (size_t)per[b];
+
+		if (c1 > c0) {
+			lo[nr] = at + m * c0;
+			len[nr++] = m * (c1 - c0);
+		}
+		at += m * n;
+	}
+	if (th == 0 && nr < max) {
+		lo[nr] = tr->o_fa;
+		len[nr++] = 2;
+	}
+	return nr;
+}
+
+int
+train_rhs_team(double t, const double *y, double *fe, double *fi, int th, int nth, void *ctx)
+{
+	const struct train *tr = ctx;
+	size_t c0, c1;
+
+	(void)t;
+	team_cars(tr, th, nth, &c0, &c1);
+	kinematics_cars(tr, y, fe, c0, c1);
+	rhs_2d_cars(tr, y, fe, fi, fi ? RHS_SPLIT : RHS_EXPLICIT, c0, c1);
+	rhs_2d_couplers(tr, y, fe, tr->s_fcpl_team + (size_t)th * ((size_t)tr->n + 1), c0, c1);
+	if (th == 0)
+		lag_rates(tr, y, fe);
+	return 0;
+}
+
+int
+train_solve_team(double t, double a, double *y, const double *guess_fi, double *fi, int th,
+    int nth, void *ctx)
+{
+	const struct train *tr = ctx;
+	size_t c0, c1;
+
+	(void)t;
+	team_cars(tr, th, nth, &c0, &c1);
+	return solve_stiff_range(tr, a, y, guess_fi, fi, 4 * c0, 4 * c1);
 }
 
 /* Resistance + gradient + curving force of car I at position X, speed V. */

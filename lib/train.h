@@ -135,6 +135,7 @@ struct train {
 	int threads;                /* the 2D right-hand side and stage solve split over
 	                               this many OpenMP threads (1: none; the bits do not
 	                               depend on it) */
+	double *s_fcpl_team;        /* threads > 1: thread t's couplers at t*(n + 1) */
 	enum train_coupler_mode end_mode;
 	double u_N[2];              /* T/B command of each train (input) */
 	int nmotor[2];
@@ -190,6 +191,20 @@ int train_rhs_imex(double t, const double *y, double *fe, double *fi, void *ctx)
 int train_solve_stiff(double t, double a, double *y, const double *guess,
     const double *guess_fi, double *fi, void *ctx);
 void train_imex_ranges(const struct train *tr, int *nranges, size_t lo[2], size_t len[2]);
+
+/*
+ * The 2D model's step on several threads (ode_imex_system's team
+ * functions): the cars split into NTH contiguous parts, thread TH owns
+ * its part's entries (and thread 0 the lag states); each thread
+ * evaluates and solves its own cars, the couplers between two parts in
+ * both.  train_set_threads sets the number of threads (and the coupler
+ * scratch it needs); 0, or -1 when out of memory.
+ */
+int train_set_threads(struct train *tr, int threads);
+int train_team_owned(int th, int nth, size_t *lo, size_t *len, int max, void *ctx);
+int train_rhs_team(double t, const double *y, double *fe, double *fi, int th, int nth, void *ctx);
+int train_solve_team(double t, double a, double *y, const double *guess_fi, double *fi, int th,
+    int nth, void *ctx);
 
 /*
  * The initial state: every car at speed V_MPS, car 1's front coupler face

@@ -54,6 +54,34 @@ twice() {
 	run -1 cmp -s "$T/two.1" "$T/two.4"
 }
 
+# --threads splits the cars over OpenMP threads: the default integrator
+# steps in one parallel region (lib/ode.h), RK4 splits each evaluation.
+# Every entry is computed by the same operations whatever the split
+# (dyncouple(7)): the same bytes.  13 threads for 12 cars leave threads
+# without a car.  The exponential coupling has wheelsets off the rolling
+# form (the solve's second path); the stiff run stops in its first step.
+@test "determinism: --threads 2, 3 and 13 write the bytes of 1 thread (ark4 with slip, rk4, a diverging run)" {
+	"$BIN/gapref" --shape exp --process couple 2>/dev/null >"$T/ref.csv"
+	"$BIN/trainsim" --seed 5 --full "$T/ref.csv" >"$T/exp.1"
+	"$BIN/trainsim" --train coupled --duration 3 --integrator rk4 --dt 0.002 --full >"$T/rk4.1"
+	stiff="--set trailer.primary_long_k_Npm=3e9 --set motor.primary_long_k_Npm=3e9"
+	# shellcheck disable=SC2086
+	run -1 --separate-stderr "$BIN/trainsim" --train coupled --duration 1 $stiff
+	echo "$stderr" >"$T/div.1"
+	[[ "$stderr" =~ "(diverged)" ]]
+	for n in 2 3 13; do
+		"$BIN/trainsim" --seed 5 --full --threads "$n" "$T/ref.csv" >"$T/exp.$n"
+		run -0 cmp "$T/exp.1" "$T/exp.$n"
+		"$BIN/trainsim" --train coupled --duration 3 --integrator rk4 --dt 0.002 --full \
+		    --threads "$n" >"$T/rk4.$n"
+		run -0 cmp "$T/rk4.1" "$T/rk4.$n"
+		# shellcheck disable=SC2086
+		run -1 --separate-stderr "$BIN/trainsim" --train coupled --duration 1 $stiff --threads "$n"
+		[ "$stderr" = "$(cat "$T/div.1")" ]
+	done
+	[ "$(wc -l <"$T/exp.1")" -gt 10000 ]
+}
+
 # The hot loops have an AVX2 build chosen at start-up (lib/simd.h); the
 # sanitizer build (make SAN=1) has only the baseline one.  Without FMA
 # contraction or reordering (ISO C) both do the same operations: the same
