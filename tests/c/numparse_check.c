@@ -5,11 +5,18 @@
  * and on N strings of each random kind:
  *
  *   printed  a random bit pattern's double printed with "%.Pg", P = 1..17
- *            (the shortest forms trainsim and gapref write, and longer);
+ *            (the shortest forms trainsim and gapref write, and longer),
+ *            15 to 20 digits at magnitudes 1e-50 to 1e50, and 16 to 19
+ *            digits with an exponent of -30 to 30 as written;
  *   digits   a sign or not, 1 to 22 random digits, a point or not at a
  *            random place, an exponent or not (e/E, a sign or not, 0 to
  *            3 digits, so also a bare "e"): both paths and their border
- *            (2^53, |exponent| 22) and malformed text.
+ *            (2^53, |exponent| 22) and malformed text;
+ *   halfway  decimals of at most 19 digits that are exactly halfway
+ *            between two doubles (M*2^j, M odd with 54 bits), as
+ *            integers, q*10^e (e 1 to 23) and q*10^-e (e 1 to 3), the
+ *            point at a random place: the cases where the extended path
+ *            (two roundings) must give way to strtod.
  *
  * Prints the counts and exits 1 if any string disagrees.
  */
@@ -44,6 +51,18 @@ oracle(const char *s, double *out)
 }
 
 static long checked, bad;
+
+/* Q*10^E written into BUF with the point after a random number of Q's
+ * digits (U chooses) and the exponent that compensates. */
+static void
+put_decimal(char *buf, size_t len, uint64_t q, int e, uint64_t u)
+{
+	char d[24];
+	int nd = snprintf(d, sizeof d, "%llu", (unsigned long long)q);
+	int p = (int)(u % (uint64_t)(nd + 1));
+
+	snprintf(buf, len, "%s%.*s.%se%d", (u >> 8) & 1 ? "-" : "", p, d, d + p, e + (nd - p));
+}
 
 static void
 check(const char *s)
@@ -93,6 +112,17 @@ main(int argc, char **argv)
 		v = ldexp((double)(u >> 11), -53) * pow(10.0, (double)(int)(u % 16) - 9.0);
 		snprintf(buf, sizeof buf, "%.*g", (int)(u >> 60) + 1, (u & 1) ? -v : v);
 		check(buf);
+		/* 15 to 20 digits at 1e-50 .. 1e50: the extended path's border
+		 * (19 digits, |exponent| 27) from both sides */
+		v = ldexp((double)(u >> 11), -53) * pow(10.0, (double)(int)((u >> 3) % 101) - 50.0);
+		snprintf(buf, sizeof buf, "%.*e", 14 + (int)((u >> 20) % 6), v);
+		check(buf);
+		/* and a 16- to 19-digit significand with a decimal exponent of
+		 * -30 .. 30 as written */
+		u = xorshift_next(&state);
+		snprintf(buf, sizeof buf, "%llue%d",
+		    (unsigned long long)((u >> 1) / ((uint64_t)1 << (u % 10))), (int)((u >> 50) % 61) - 30);
+		check(buf);
 	}
 	for (i = 0; i < n; i++) {
 		uint64_t u = xorshift_next(&state);
@@ -119,6 +149,31 @@ main(int argc, char **argv)
 				buf[at++] = (char)('0' + (j == 0 ? (u >> 6) % 4 : (u >> (7 + j)) % 10));
 		}
 		buf[at] = '\0';
+		check(buf);
+	}
+	for (i = 0; i < n; i++) {
+		uint64_t u = xorshift_next(&state), m, r, p5 = 1;
+		int e, j, kind = (int)(i % 3);
+
+		/* M odd in [2^53, 2^54): halfway between two doubles at any scale */
+		m = ((uint64_t)1 << 53) | (xorshift_next(&state) >> 11) | 1;
+		if (kind == 0) {         /* M*2^j, j in [0, 9] */
+			put_decimal(buf, sizeof buf, m << (u % 10), 0, u >> 4);
+		} else if (kind == 1) {  /* q*10^e with q*10^e = M*2^(e+t), M = r*5^e */
+			e = 1 + (int)(u % 23);
+			for (j = 0; j < e; j++)
+				p5 *= 5;
+			r = (m / p5) | 1;
+			if (r * p5 < ((uint64_t)1 << 53))
+				r += 2;
+			put_decimal(buf, sizeof buf, r << ((u >> 5) % 10), e, u >> 9);
+		} else {                 /* q*10^-e = M*2^j, j in [-e, -1] */
+			e = 1 + (int)(u % 3);
+			for (j = 0; j < e; j++)
+				p5 *= 5;
+			j = -1 - (int)((u >> 3) % (uint64_t)e);
+			put_decimal(buf, sizeof buf, (m * p5) << (j + e), -e, u >> 7);
+		}
 		check(buf);
 	}
 	printf("%ld strings: %ld not as strtod\n", checked, bad);
