@@ -27,7 +27,8 @@
  * exact): one correctly rounded extended operation R, then R rounded to
  * double.  The two roundings give the nearest double unless R lies
  * exactly halfway between two doubles (the 11 significand bits the
- * second rounding drops are 10000000000): then strtod.  The 17-digit
+ * second rounding drops are 10000000000): then strtod; strtod also where
+ * long double is not what it says (under valgrind: ext_exact).  The 17-digit
  * shortest forms that trainsim and gapref write (about 30 % of their
  * fields) take this path.  Anything else (more digits, a larger
  * exponent, another syntax, an error) is left to strtod.
@@ -55,6 +56,19 @@ static const long double exact_pow10l[28] = {
 	1e23L, 1e24L, 1e25L, 1e26L, 1e27L
 };
 
+/*
+ * 1 when long double arithmetic really has its 64 bits here: valgrind,
+ * for one, runs x87 code in double precision, where 2^53 + 1 is 2^53.
+ * Read through a volatile, so that no compiler folds it.
+ */
+static int
+ext_exact(void)
+{
+	static volatile uint64_t probe = ((uint64_t)1 << 53) + 1;
+
+	return (long double)probe - 9007199254740992.0L == 1.0L;
+}
+
 /* 1 with *OUT = W*10^E (|E| <= 27, W < 2^63) rounded once, else 0. */
 static int
 ext_decimal(uint64_t w, int e, double *out)
@@ -62,6 +76,8 @@ ext_decimal(uint64_t w, int e, double *out)
 	long double r = (long double)w;
 	uint64_t sig;
 
+	if (!ext_exact())
+		return 0;
 	r = e < 0 ? r / exact_pow10l[-e] : r * exact_pow10l[e];
 	memcpy(&sig, &r, sizeof sig);       /* the explicit 64-bit significand */
 	if ((sig & 0x7ff) == 0x400)

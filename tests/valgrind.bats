@@ -48,3 +48,11 @@ setup() {
 	run -0 bash -c '"${@:3}" "$1/trainsim" --model lumped --duration 0.5 --rate 20 "$2/ref.csv" >"$2/ts.csv"' _ "$BIN" "$T" "${VG[@]}"
 	[ "$(wc -l <"$T/ts.csv")" -ge 10 ]
 }
+
+# Valgrind runs x87 code in double precision, so numparse's extended path
+# (lib/numparse.c) must see it and leave those numbers to strtod: the
+# oracle of tests/c/numparse_check.c, under valgrind, same bits.
+@test "valgrind: CSV numbers read as strtod reads them (the extended path steps aside)" {
+	run -0 "${VG[@]}" "$TBIN/numparse_check" 20000 5
+	assert_output --partial " 0 not as strtod"
+}
