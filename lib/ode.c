@@ -225,7 +225,7 @@ combine(double *y, const double *y0, const double *const *g, const double *c, in
 
 /* Appends the non-zero H*W[j]*F[j], j < NJ, to the terms G, C (M of them). */
 static int
-add_terms(const double **g, double *c, int m, double *const *f, const double *w, int nj,
+add_terms(const double **g, double *c, int m, const double *const *f, const double *w, int nj,
     double h)
 {
 	int j;
@@ -238,6 +238,27 @@ add_terms(const double **g, double *c, int m, double *const *f, const double *w,
 	return m;
 }
 
+/* The stages' fE and fI of one step: the workspace's, the first one the
+ * caller's when it knew them (no copy). */
+struct ark_terms {
+	const double *fe[ODE_ARK_MAXSTAGES], *fi[ODE_ARK_MAXSTAGES];
+};
+
+static void
+ark_terms_init(struct ark_terms *tm, const struct ode_ark *s, const double *fe1, const double *fi1)
+{
+	int i;
+
+	for (i = 0; i < ODE_ARK_MAXSTAGES; i++) {
+		tm->fe[i] = s->fe[i];
+		tm->fi[i] = s->fi[i];
+	}
+	if (fe1) {
+		tm->fe[0] = fe1;
+		tm->fi[0] = fi1;
+	}
+}
+
 /*
  * Y = Y0 + H*sum_j WE[j]*FE[j] + H*sum_j WI[j]*FI[j], j < NJ, over the
  * entries [LO, HI), the implicit terms only in the system's ranges
@@ -246,12 +267,12 @@ add_terms(const double **g, double *c, int m, double *const *f, const double *w,
  * entry, so any split of [0, dim) gives the same bits.
  */
 static void
-stage_sum(double *y, const double *y0, const struct ode_ark *s, const struct ode_imex_system *sys,
+stage_sum(double *y, const double *y0, const struct ark_terms *tm, const struct ode_imex_system *sys,
     const double *we, const double *wi, int nj, double h, size_t lo, size_t hi)
 {
 	const double *g[ODE_ARK_MAXTERMS];
 	double c[ODE_ARK_MAXTERMS];
-	int me = add_terms(g, c, 0, s->fe, we, nj, h), mi = add_terms(g, c, me, s->fi, wi, nj, h);
+	int me = add_terms(g, c, 0, tm->fe, we, nj, h), mi = add_terms(g, c, me, tm->fi, wi, nj, h);
 	size_t at = lo;
 	int k;
 
@@ -267,23 +288,6 @@ stage_sum(double *y, const double *y0, const struct ode_ark *s, const struct ode
 		at = rhi;
 	}
 	combine(y, y0, g, c, me, at, hi);
-}
-
-/* DST = SRC over [LO, HI) intersected with the implicit ranges. */
-static void
-copy_implicit(double *dst, const double *src, const struct ode_imex_system *sys, size_t lo,
-    size_t hi)
-{
-	int k;
-
-	for (k = 0; k < sys->nranges; k++) {
-		size_t rlo = sys->range_lo[k], rhi = rlo + sys->range_len[k];
-
-		rlo = rlo > lo ? rlo : lo;
-		rhi = rhi < hi ? rhi : hi;
-		if (rlo < rhi)
-			memcpy(dst + rlo, src + rlo, (rhi - rlo) * sizeof *dst);
-	}
 }
 
 #ifdef _OPENMP
@@ -314,27 +318,24 @@ ark_step_team(struct ode_ark *s, const struct ode_imex_system *sys, double t, do
 	const struct ark_tableau *tb = s->tab;
 	int nth = sys->nthreads < ODE_TEAM_MAX ? sys->nthreads : ODE_TEAM_MAX;
 	int reached = tb->s, status = 0;
+	struct ark_terms tm;
 
+	ark_terms_init(&tm, s, fe1, fi1);
 #pragma omp parallel num_threads(nth)
 	{
 		int th = omp_get_thread_num(), nt = omp_get_num_threads(), i, j, r = 0;
 		size_t lo[ODE_TEAM_RANGES], len[ODE_TEAM_RANGES];
 		int nr = sys->owned(th, nt, lo, len, ODE_TEAM_RANGES, sys->params);
 
-		if (fe1) {
-			for (j = 0; j < nr; j++) {
-				memcpy(s->fe[0] + lo[j], fe1 + lo[j], len[j] * sizeof *fe1);
-				copy_implicit(s->fi[0], fi1, sys, lo[j], lo[j] + len[j]);
-			}
-		} else
+		if (!fe1)
 			r = sys->rhs_team(t, y, s->fe[0], s->fi[0], th, nt, sys->params);
 		for (i = 1; i < tb->s; i++) {
 			double *yi = s->ys[i & 1], ti = t + tb->c[i] * h;
 
 			for (j = 0; j < nr; j++)
-				stage_sum(yi, y, s, sys, tb->ae[i], tb->ai[i], i, h, lo[j], lo[j] + len[j]);
+				stage_sum(yi, y, &tm, sys, tb->ae[i], tb->ai[i], i, h, lo[j], lo[j] + len[j]);
 			if (r == 0)
-				r = sys->solve_team(ti, h * tb->gamma, yi, s->fi[i - 1], s->fi[i], th, nt,
+				r = sys->solve_team(ti, h * tb->gamma, yi, tm.fi[i - 1], s->fi[i], th, nt,
 				    sys->params);
 			rcs[i][th] = r;
 #pragma omp barrier
@@ -352,7 +353,7 @@ ark_step_team(struct ode_ark *s, const struct ode_imex_system *sys, double t, do
 #pragma omp barrier
 			if ((r = team_status(rcs[i], nt)) == 0) {
 				for (j = 0; j < nr; j++)
-					stage_sum(y, y, s, sys, tb->b, tb->b, tb->s, h, lo[j], lo[j] + len[j]);
+					stage_sum(y, y, &tm, sys, tb->b, tb->b, tb->s, h, lo[j], lo[j] + len[j]);
 			} else if (th == 0)
 				status = r;
 		}
@@ -372,26 +373,25 @@ ode_ark_step(struct ode_ark *s, const struct ode_imex_system *sys, double t, dou
 	const struct ark_tableau *tb = s->tab;
 	size_t n = s->dim;
 	const double *guess = y, *guess_fi;
+	struct ark_terms tm;
 	int i, rc;
 
 #ifdef _OPENMP
 	if (sys->nthreads > 1 && sys->owned && sys->rhs_team && sys->solve_team)
 		return ark_step_team(s, sys, t, h, y, fe1, fi1);
 #endif
-	if (fe1) {
-		memcpy(s->fe[0], fe1, n * sizeof *fe1);
-		copy_implicit(s->fi[0], fi1, sys, 0, n);
-	} else {
+	ark_terms_init(&tm, s, fe1, fi1);
+	if (!fe1) {
 		if ((rc = sys->rhs(t, y, s->fe[0], s->fi[0], sys->params)) != 0)
 			return rc;
 		s->n_rhs++;
 	}
-	guess_fi = s->fi[0];
+	guess_fi = tm.fi[0];
 	for (i = 1; i < tb->s; i++) {
 		double *yi = s->ys[i & 1], ti = t + tb->c[i] * h;
 
 		/* Z_i: y_n plus the known stages, explicit and implicit. */
-		stage_sum(yi, y, s, sys, tb->ae[i], tb->ai[i], i, h, 0, n);
+		stage_sum(yi, y, &tm, sys, tb->ae[i], tb->ai[i], i, h, 0, n);
 		s->stage = yi;
 		if ((rc = sys->solve(ti, h * tb->gamma, yi, guess, guess_fi, s->fi[i],
 		    sys->params)) != 0)
@@ -403,6 +403,6 @@ ode_ark_step(struct ode_ark *s, const struct ode_imex_system *sys, double t, dou
 		guess = yi;
 		guess_fi = s->fi[i];
 	}
-	stage_sum(y, y, s, sys, tb->b, tb->b, tb->s, h, 0, n);
+	stage_sum(y, y, &tm, sys, tb->b, tb->b, tb->s, h, 0, n);
 	return 0;
 }

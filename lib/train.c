@@ -1483,8 +1483,9 @@ train_applied_tb(const struct train *tr, const double *y, int k)
 	double s = 0.0;
 	int i;
 
+	/* a trailer adds motor*F = +-0, which changes no sum: skipped */
 	for (i = 0; i < tr->n; i++)
-		if (tr->train_of[i] == k)
+		if (tr->train_of[i] == k && tr->motor[i] != 0.0)
 			s += train_car_tb(tr, y, i);
 	return s;
 }
