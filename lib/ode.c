@@ -166,7 +166,28 @@ void
 ode_ark_free(struct ode_ark *s)
 {
 	free(s->fe[0]);
+	free(s->team_block);
 	memset(s, 0, sizeof *s);
+}
+
+int
+ode_ark_team_init(struct ode_ark *s, int nth)
+{
+	size_t per = (2 * ODE_ARK_MAXSTAGES + 2) * (s->dim ? s->dim : 1);
+	void *blk;
+
+	nth = nth < ODE_TEAM_MAX ? nth : ODE_TEAM_MAX;
+	per = (per * sizeof(double) + 4095) / 4096 * 4096 / sizeof(double);
+	if (nth < 2)
+		return 0;
+	if (posix_memalign(&blk, 4096, (size_t)nth * per * sizeof(double)) != 0)
+		return -1;
+	memset(blk, 0, (size_t)nth * per * sizeof(double));
+	free(s->team_block);
+	s->team_block = blk;
+	s->team_per = per;
+	s->team_n = nth;
+	return 0;
 }
 
 /* The most terms of one stage combination: s explicit and s implicit. */
@@ -304,62 +325,96 @@ team_status(const int *rc, int nth)
 }
 
 /*
- * ode_ark_step on the system's team (ode.h): one parallel region, a
- * barrier after each stage's solve and before the last combination (a
- * failed step leaves Y as it was).  RC[i][th]: thread th's status of the
- * evaluation before stage i's solve and of that solve (RC[s]: the last
- * evaluation).
+ * ode_ark_step on the system's team (ode.h): one parallel region, each
+ * thread in its own workspace (fE, fI, the two stage vectors at
+ * team_block + th*team_per), a barrier after each stage's solve and
+ * before the last combination (a failed step leaves Y as it was).
+ * RC[i][th]: thread th's status of the evaluation before stage i's solve
+ * and of that solve (RC[s]: the last evaluation).  A failed stage is
+ * gathered into the shared workspace (s->stage) for the caller's checks.
  */
 static int
 ark_step_team(struct ode_ark *s, const struct ode_imex_system *sys, double t, double h,
-    double *y, const double *fe1, const double *fi1)
+    double *y, const double *fe1, const double *fi1, double *fe_end, double *fi_end)
 {
 	int (*rcs)[ODE_TEAM_MAX] = s->team_rc;
 	const struct ark_tableau *tb = s->tab;
-	int nth = sys->nthreads < ODE_TEAM_MAX ? sys->nthreads : ODE_TEAM_MAX;
+	const int S = ODE_ARK_MAXSTAGES;
+	int nth = sys->nthreads < s->team_n ? sys->nthreads : s->team_n;
 	int reached = tb->s, status = 0;
-	struct ark_terms tm;
+	const double *yall[2][ODE_TEAM_MAX];
 
-	ark_terms_init(&tm, s, fe1, fi1);
 #pragma omp parallel num_threads(nth)
 	{
 		int th = omp_get_thread_num(), nt = omp_get_num_threads(), i, j, r = 0;
+		double *ws = s->team_block + (size_t)th * s->team_per;
+		double *fe = ws, *fi = ws + (size_t)S * s->dim, *ys = ws + (size_t)2 * S * s->dim;
 		size_t lo[ODE_TEAM_RANGES], len[ODE_TEAM_RANGES];
 		int nr = sys->owned(th, nt, lo, len, ODE_TEAM_RANGES, sys->params);
+		struct ark_terms tm;
 
-		if (!fe1)
-			r = sys->rhs_team(t, y, s->fe[0], s->fi[0], th, nt, sys->params);
+		for (j = 0; j < S; j++) {
+			tm.fe[j] = fe + (size_t)j * s->dim;
+			tm.fi[j] = fi + (size_t)j * s->dim;
+		}
+		yall[0][th] = ys;
+		yall[1][th] = ys + s->dim;
+		if (fe1) {
+			tm.fe[0] = fe1;
+			tm.fi[0] = fi1;
+		} else
+			r = sys->rhs_team(t, y, fe, fi, th, nt, sys->params);
 		for (i = 1; i < tb->s; i++) {
-			double *yi = s->ys[i & 1], ti = t + tb->c[i] * h;
+			double *yi = ys + (size_t)(i & 1) * s->dim, ti = t + tb->c[i] * h;
 
 			for (j = 0; j < nr; j++)
 				stage_sum(yi, y, &tm, sys, tb->ae[i], tb->ai[i], i, h, lo[j], lo[j] + len[j]);
 			if (r == 0)
-				r = sys->solve_team(ti, h * tb->gamma, yi, tm.fi[i - 1], s->fi[i], th, nt,
-				    sys->params);
+				r = sys->solve_team(ti, h * tb->gamma, yi, tm.fi[i - 1],
+				    fi + (size_t)i * s->dim, th, nt, sys->params);
 			rcs[i][th] = r;
 #pragma omp barrier
 			if ((r = team_status(rcs[i], nt)) != 0) {
+				/* the failed stage, whole, for the caller's checks */
+				for (j = 0; j < nr - 1 || (th == 0 && j < nr); j++)
+					memcpy(s->ys[i & 1] + lo[j], yi + lo[j], len[j] * sizeof *yi);
 				if (th == 0) {
 					reached = i;
 					status = r;
 				}
 				break;
 			}
-			r = sys->rhs_team(ti, yi, s->fe[i], NULL, th, nt, sys->params);
+			if (sys->exchange)
+				sys->exchange(yi, yall[i & 1], th, nt, sys->params);
+			r = sys->rhs_team(ti, yi, fe + (size_t)i * s->dim, NULL, th, nt, sys->params);
 		}
 		if (i == tb->s) {
 			rcs[i][th] = r;
 #pragma omp barrier
 			if ((r = team_status(rcs[i], nt)) == 0) {
-				for (j = 0; j < nr; j++)
+				/* the shared last range: written by thread 0 only */
+				for (j = 0; j < nr - 1 || (th == 0 && j < nr); j++)
 					stage_sum(y, y, &tm, sys, tb->b, tb->b, tb->s, h, lo[j], lo[j] + len[j]);
 			} else if (th == 0)
 				status = r;
 		}
+		/* fE, fI at the new Y, once every thread has its part of it (and
+		 * no longer reads FE1, which FE_END may be) */
+		if (fe_end && i == tb->s && r == 0) {
+#pragma omp barrier
+			r = sys->rhs_team(t + h, y, fe, fi, th, nt, sys->params);
+			for (j = 0; j < nr - 1 || (th == 0 && j < nr); j++) {
+				memcpy(fe_end + lo[j], fe + lo[j], len[j] * sizeof *fe);
+				memcpy(fi_end + lo[j], fi + lo[j], len[j] * sizeof *fi);
+			}
+			rcs[0][th] = r;
+#pragma omp barrier
+			if (th == 0 && (r = team_status(rcs[0], nt)) != 0)
+				status = r;
+		}
 	}
 	/* The counts of the serial step, which stops at the same point. */
-	s->n_rhs += (fe1 ? 0 : 1) + (reached - 1);
+	s->n_rhs += (fe1 ? 0 : 1) + (reached - 1) + (fe_end && status == 0 ? 1 : 0);
 	s->n_solve += reached - 1;
 	s->stage = s->ys[(reached < tb->s ? reached : tb->s - 1) & 1];
 	return status;
@@ -370,15 +425,30 @@ int
 ode_ark_step(struct ode_ark *s, const struct ode_imex_system *sys, double t, double h,
     double *y, const double *fe1, const double *fi1)
 {
+	return ode_ark_step_end(s, sys, t, h, y, fe1, fi1, NULL, NULL, NULL);
+}
+
+int
+ode_ark_step_end(struct ode_ark *s, const struct ode_imex_system *sys, double t, double h,
+    double *y, const double *fe1, const double *fi1, double *fe_end, double *fi_end,
+    int *end_done)
+{
 	const struct ark_tableau *tb = s->tab;
 	size_t n = s->dim;
 	const double *guess = y, *guess_fi;
 	struct ark_terms tm;
 	int i, rc;
 
+	if (end_done)
+		*end_done = 0;
 #ifdef _OPENMP
-	if (sys->nthreads > 1 && sys->owned && sys->rhs_team && sys->solve_team)
-		return ark_step_team(s, sys, t, h, y, fe1, fi1);
+	if (sys->nthreads > 1 && s->team_n > 1 && sys->owned && sys->rhs_team && sys->solve_team) {
+		int rc2 = ark_step_team(s, sys, t, h, y, fe1, fi1, fe_end, fi_end);
+
+		if (end_done)
+			*end_done = fe_end != NULL && rc2 == 0;
+		return rc2;
+	}
 #endif
 	ark_terms_init(&tm, s, fe1, fi1);
 	if (!fe1) {

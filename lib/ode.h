@@ -95,20 +95,23 @@ struct ode_imex_system {
 	void *params;
 	/*
 	 * Optional: a step on NTHREADS > 1 OpenMP threads, one parallel
-	 * region a step (ode_ark_step then calls only these three).  OWNED
-	 * gives the entries thread TH of NTH owns (at most MAX ranges,
-	 * ascending, disjoint; over all threads every entry once).  Each
-	 * thread combines the stages in its own entries, then RHS_TEAM and
-	 * SOLVE_TEAM (the contracts of rhs and solve) compute fE, fI, the
-	 * stage equation's unknowns in its own entries only: RHS_TEAM may read
-	 * any entry of Y (a barrier after each stage's solve makes the stage
-	 * whole), SOLVE_TEAM only its own.  Each entry is combined as in the
+	 * region a step (ode_ark_step then calls only these), each thread in
+	 * a workspace of its own (ode_ark_team_init) so that no two threads
+	 * write near each other.  OWNED gives the entries thread TH of NTH
+	 * owns (at most MAX ranges, ascending, disjoint), the last one shared:
+	 * every thread carries it, thread 0 writes it to Y.  Each thread
+	 * combines the stages in its entries, then EXCHANGE (after a barrier:
+	 * every thread's stage of the same number in YALL) copies into its
+	 * stage what it reads of the others', and RHS_TEAM and SOLVE_TEAM (the
+	 * contracts of rhs and solve) compute fE, fI, the stage equation's
+	 * unknowns in its entries only.  Each entry is combined as in the
 	 * serial step: the same bits for any NTHREADS.  Statuses: the lowest
 	 * thread's non-zero one, which is the serial step's first when the
 	 * ownership follows the order of the entries a status names.
 	 */
 	int nthreads;
 	int (*owned)(int th, int nth, size_t *lo, size_t *len, int max, void *params);
+	void (*exchange)(double *yi, const double *const *yall, int th, int nth, void *params);
 	int (*rhs_team)(double t, const double *y, double *fe, double *fi, int th, int nth,
 	    void *params);
 	int (*solve_team)(double t, double a, double *y, const double *guess_fi, double *fi,
@@ -139,11 +142,17 @@ struct ode_ark {
 	const double *stage;        /* the last stage's state (after a failed step:
 	                               the one that failed) */
 	int team_rc[ODE_ARK_MAXSTAGES + 1][ODE_TEAM_MAX];   /* a team step's statuses */
+	int team_n;                 /* threads with a workspace (ode_ark_team_init) */
+	double *team_block;         /* theirs: 2*s + 2 vectors each, page-aligned */
+	size_t team_per;            /* doubles a thread */
 };
 
 /* METHOD: ODE_ARK3 or ODE_ARK4.  Returns 0, or -1 when out of memory. */
 int ode_ark_init(struct ode_ark *s, size_t dim, int method);
 void ode_ark_free(struct ode_ark *s);
+
+/* Workspaces for team steps of up to NTH threads.  0, or -1 when out of memory. */
+int ode_ark_team_init(struct ode_ark *s, int nth);
 
 /*
  * Advances Y from T by H.  FE1 and FI1: fE(t, y) and fI(t, y) when already
@@ -152,5 +161,15 @@ void ode_ark_free(struct ode_ark *s);
  */
 int ode_ark_step(struct ode_ark *s, const struct ode_imex_system *sys, double t, double h,
     double *y, const double *fe1, const double *fi1);
+
+/*
+ * ode_ark_step, and when the step runs on a team, also fE and fI at the
+ * new Y into FE_END and FI_END (evaluated by the team, each thread its
+ * own entries; FE_END may be FE1): *END_DONE 1 then, else 0 (the caller
+ * evaluates them itself when it needs them).
+ */
+int ode_ark_step_end(struct ode_ark *s, const struct ode_imex_system *sys, double t, double h,
+    double *y, const double *fe1, const double *fi1, double *fe_end, double *fi_end,
+    int *end_done);
 
 #endif

@@ -166,6 +166,11 @@ sim_init(struct sim *s, const struct model_params *p, const struct consist *cons
 	s->isys.owned = train_team_owned;
 	s->isys.rhs_team = train_rhs_team;
 	s->isys.solve_team = train_solve_team;
+	s->isys.exchange = train_team_exchange;
+	if (cfg->integrator != ODE_RK4 && ode_ark_team_init(&s->ark, s->train.threads) < 0) {
+		snprintf(err, errlen, "out of memory");
+		goto fail;
+	}
 
 	/* Preset: the force that holds the speed (coupled: shared evenly by
 	 * the two trains, which both apply the leader's command). */
@@ -207,14 +212,14 @@ void
 sim_set_end_coupler_mode(struct sim *s, enum train_coupler_mode mode)
 {
 	if (mode != s->train.end_mode)
-		s->dydt_valid = 0;
+		s->dydt_valid = s->fe_valid = 0;
 	s->train.end_mode = mode;
 }
 
 void
 sim_state_changed(struct sim *s)
 {
-	s->dydt_valid = 0;
+	s->dydt_valid = s->fe_valid = 0;
 }
 
 /* s->dydt = f(s->y) (and for ARK its split s->fe, s->fi), unless it is already. */
@@ -225,13 +230,17 @@ sim_derivative(struct sim *s)
 
 	if (s->dydt_valid)
 		return;
-	s->n_rhs++;
 	s->dydt_valid = 1;
 	if (s->cfg.integrator == ODE_RK4) {
+		s->n_rhs++;
 		train_rhs(s->t_s, s->y, s->dydt, &s->train);
 		return;
 	}
-	train_rhs_imex(s->t_s, s->y, s->fe, s->fi, &s->train);
+	if (!s->fe_valid) {
+		s->n_rhs++;
+		train_rhs_imex(s->t_s, s->y, s->fe, s->fi, &s->train);
+		s->fe_valid = 1;
+	}
 	memcpy(s->dydt, s->fe, s->train.dim * sizeof *s->dydt);
 	for (k = 0; k < s->isys.nranges; k++) {
 		size_t i, lo = s->isys.range_lo[k], hi = lo + s->isys.range_len[k];
@@ -322,16 +331,18 @@ sim_control(struct sim *s)
 	s->train.u_N[1] = s->follower_command_N;
 	/* The commands enter the derivative only through the lag states'
 	 * rates (Eq 1): refresh those in a derivative kept for the step. */
-	if (s->dydt_valid) {
+	if (s->dydt_valid || s->fe_valid) {
 		int k;
 
 		for (k = 0; k < 2; k++) {
 			size_t j = s->train.o_fa + (size_t)k;
-
-			s->dydt[j] = k < s->train.ntrains ?
+			double rate = k < s->train.ntrains ?
 			    traction_lag_rate(s->train.tau, s->train.u_N[k], s->y[j]) : 0.0;
-			if (s->fe)
-				s->fe[j] = s->dydt[j];
+
+			if (s->dydt_valid)
+				s->dydt[j] = rate;
+			if (s->fe && (s->fe_valid || s->dydt_valid))
+				s->fe[j] = rate;
 		}
 	}
 }
@@ -359,9 +370,13 @@ sim_step(struct sim *s, char *err, size_t errlen)
 	if (s->cfg.integrator == ODE_RK4)
 		rc = ode_rk4_step_k1(&s->rk, &s->sys, s->t_s, s->cfg.dt_s, s->y,
 		    s->dydt_valid ? s->dydt : NULL);
-	else
-		rc = ode_ark_step(&s->ark, &s->isys, s->t_s, s->cfg.dt_s, s->y,
-		    s->dydt_valid ? s->fe : NULL, s->dydt_valid ? s->fi : NULL);
+	else {
+		int fev = s->fe_valid || s->dydt_valid;
+
+		/* a team step also leaves f at the new state in fe, fi */
+		rc = ode_ark_step_end(&s->ark, &s->isys, s->t_s, s->cfg.dt_s, s->y,
+		    fev ? s->fe : NULL, fev ? s->fi : NULL, s->fe, s->fi, &s->fe_valid);
+	}
 	s->dydt_valid = 0;
 	s->step++;
 	s->t_s = s->steps_per_s > 0.0 ? (double)s->step / s->steps_per_s :
@@ -395,7 +410,7 @@ sim_run(struct sim *s, int (*sample)(void *ctx, struct sim *s), void *ctx,
 {
 	int rc;
 
-	s->dydt_valid = 0;      /* the caller may have edited s->y since sim_init */
+	s->dydt_valid = s->fe_valid = 0;    /* the caller may have edited s->y since sim_init */
 	sim_control_due(s);
 	if (sample) {
 		sim_derivative(s);

@@ -114,6 +114,8 @@ struct sim {
 	struct sim_hooks hooks;
 	double *y, *dydt;
 	int dydt_valid;             /* dydt = f(y) now (reused as the next step's k1) */
+	int fe_valid;               /* ARK: fe, fi = the split of f(y) now (a team step's
+	                               last evaluation, or sim_derivative's) */
 	long step, nsteps, steps_per_control, steps_per_sample;
 	long controlled_step;       /* the step of the last control update, -1 before */
 	double steps_per_s;         /* 1/dt when a whole number, else 0 */

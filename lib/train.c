@@ -33,22 +33,80 @@ train_free(struct train *tr)
 #define TRAIN_ARRAY_FREE(type, name, per_car) free(tr->name); tr->name = NULL;
 	TRAIN_ARRAYS(TRAIN_ARRAY_FREE)
 #undef TRAIN_ARRAY_FREE
-	free(tr->s_fcpl_team);
-	tr->s_fcpl_team = NULL;
+	free(tr->team);
+	free(tr->team_blk);
+	tr->team = NULL;
+	tr->team_blk = NULL;
+}
+
+/* Bytes of one copy of the scratch arrays for N cars, each on its own cache lines. */
+static size_t
+scratch_bytes(size_t nn)
+{
+	size_t b = 0;
+
+#define SCRATCH_SIZE(type, name, per_car) b += ((per_car) * nn * sizeof(type) + 63) / 64 * 64;
+	TRAIN_SCRATCH_ARRAYS(SCRATCH_SIZE)
+#undef SCRATCH_SIZE
+	return b;
+}
+
+/* Points V's scratch arrays into BLK (scratch_bytes of it). */
+static void
+scratch_point(struct train *v, char *blk, size_t nn)
+{
+	size_t b = 0;
+
+#define SCRATCH_POINT(type, name, per_car) \
+	v->name = (type *)(void *)(blk + b); \
+	b += ((per_car) * nn * sizeof(type) + 63) / 64 * 64;
+	TRAIN_SCRATCH_ARRAYS(SCRATCH_POINT)
+#undef SCRATCH_POINT
 }
 
 int
 train_set_threads(struct train *tr, int threads)
 {
-	size_t nth = threads > 1 ? (size_t)threads : 1;
-	double *buf = NULL;
+	size_t nth = threads > 1 ? (size_t)threads : 1, nn = (size_t)tr->n;
+	size_t per = (scratch_bytes(nn) + 4095) / 4096 * 4096;
+	struct train *team = NULL;
+	char *blk = NULL;
 
-	if (nth > 1 && (buf = calloc(nth * ((size_t)tr->n + 1), sizeof *buf)) == NULL)
-		return -1;
-	free(tr->s_fcpl_team);
-	tr->s_fcpl_team = buf;
+	if (nth > 1) {
+		team = calloc(nth, sizeof *team);
+		if (team == NULL || posix_memalign((void **)&blk, 4096, nth * per) != 0) {
+			free(team);
+			return -1;
+		}
+		memset(blk, 0, nth * per);
+	}
+	free(tr->team);
+	free(tr->team_blk);
+	tr->team = team;
+	tr->team_blk = blk;
+	tr->team_blk_per = per;
 	tr->threads = (int)nth;
 	return 0;
+}
+
+/*
+ * Thread TH's view of TR: TR itself, but with the thread's own copy of the
+ * scratch arrays (which persist from one call to the next: the stage
+ * solve starts from its last compressions), so that no two threads write
+ * near each other (doc/performance.md).  Refreshed from TR at each call,
+ * whatever TR's mutable fields (commands, coupler mode) became.
+ */
+static const struct train *
+team_view(const struct train *tr, int th)
+{
+	struct train *v;
+
+	if (tr->team == NULL)
+		return tr;
+	v = &tr->team[th];
+	*v = *tr;
+	scratch_point(v, tr->team_blk + (size_t)th * tr->team_blk_per, (size_t)tr->n);
+	return v;
 }
 
 int
@@ -667,10 +725,12 @@ rhs_2d(const struct train *tr, const double *y, double *dydt, double *fi, enum r
 			int nt = omp_get_num_threads(), t = omp_get_thread_num();
 			size_t c0, c1;
 
+			const struct train *v = team_view(tr, t);
+
 			team_cars(tr, t, nt, &c0, &c1);
-			kinematics_cars(tr, y, dydt, c0, c1);
-			rhs_2d_cars(tr, y, dydt, fi, part, c0, c1);
-			rhs_2d_couplers(tr, y, dydt, tr->s_fcpl_team + (size_t)t * (n + 1), c0, c1);
+			kinematics_cars(v, y, dydt, c0, c1);
+			rhs_2d_cars(v, y, dydt, fi, part, c0, c1);
+			rhs_2d_couplers(v, y, dydt, v->s_fcpl, c0, c1);
 		}
 		return 0;
 	}
@@ -960,7 +1020,7 @@ train_solve_stiff(double t, double a, double *y, const double *guess, const doub
 		{
 			size_t nt = (size_t)omp_get_num_threads(), th = (size_t)omp_get_thread_num();
 			size_t c0 = tr->n * th / nt, c1 = tr->n * (th + 1) / nt;
-			int r = solve_stiff_range(tr, a, y, guess_fi, fi, 4 * c0, 4 * c1);
+			int r = solve_stiff_range(team_view(tr, (int)th), a, y, guess_fi, fi, 4 * c0, 4 * c1);
 
 			if (r != 0 && r < first)
 				first = r;
@@ -975,7 +1035,9 @@ train_solve_stiff(double t, double a, double *y, const double *guess, const doub
 /*
  * A team step (ode.h): thread TH of NTH owns the entries of its cars
  * (team_cars) in each of the 17 per-car blocks of the layout (train.h:
- * positions, velocities, spins), thread 0 also the two lag states.
+ * positions, velocities, spins); every thread carries the two lag states
+ * too (the last range: each thread's T/B forces read them), thread 0
+ * writes them.
  */
 int
 train_team_owned(int th, int nth, size_t *lo, size_t *len, int max, void *ctx)
@@ -986,7 +1048,7 @@ train_team_owned(int th, int nth, size_t *lo, size_t *len, int max, void *ctx)
 	int b, nr = 0;
 
 	team_cars(tr, th, nth, &c0, &c1);
-	for (b = 0; b < 17 && nr < max; b++) {
+	for (b = 0; b < 17 && nr < max - 1; b++) {
 		size_t m = (size_t)per[b];
 
 		if (c1 > c0) {
@@ -995,26 +1057,64 @@ train_team_owned(int th, int nth, size_t *lo, size_t *len, int max, void *ctx)
 		}
 		at += m * n;
 	}
-	if (th == 0 && nr < max) {
-		lo[nr] = tr->o_fa;
-		len[nr++] = 2;
-	}
+	lo[nr] = tr->o_fa;
+	len[nr++] = 2;
 	return nr;
+}
+
+/* The thread whose part holds car C. */
+static int
+team_owner(const struct train *tr, size_t c, int nth)
+{
+	int t;
+
+	for (t = 0; t < nth - 1; t++) {
+		size_t c0, c1;
+
+		team_cars(tr, t, nth, &c0, &c1);
+		if (c < c1)
+			return t;
+	}
+	return nth - 1;
+}
+
+/* The body entries the couplers read of car C (train.h), from SRC into Y. */
+static void
+copy_coupler_body(const struct train *tr, double *y, const double *src, size_t c)
+{
+	y[tr->o_bx + c] = src[tr->o_bx + c];
+	y[tr->o_bth + c] = src[tr->o_bth + c];
+	y[tr->o_v + tr->o_bx + c] = src[tr->o_v + tr->o_bx + c];
+	y[tr->o_v + tr->o_bth + c] = src[tr->o_v + tr->o_bth + c];
+}
+
+void
+train_team_exchange(double *yi, const double *const *yall, int th, int nth, void *ctx)
+{
+	const struct train *tr = ctx;
+	size_t c0, c1;
+
+	team_cars(tr, th, nth, &c0, &c1);
+	if (c1 == c0)
+		return;
+	if (c0 > 0)
+		copy_coupler_body(tr, yi, yall[team_owner(tr, c0 - 1, nth)], c0 - 1);
+	if (c1 < (size_t)tr->n)
+		copy_coupler_body(tr, yi, yall[team_owner(tr, c1, nth)], c1);
 }
 
 int
 train_rhs_team(double t, const double *y, double *fe, double *fi, int th, int nth, void *ctx)
 {
-	const struct train *tr = ctx;
+	const struct train *tr = team_view(ctx, th);
 	size_t c0, c1;
 
 	(void)t;
 	team_cars(tr, th, nth, &c0, &c1);
 	kinematics_cars(tr, y, fe, c0, c1);
 	rhs_2d_cars(tr, y, fe, fi, fi ? RHS_SPLIT : RHS_EXPLICIT, c0, c1);
-	rhs_2d_couplers(tr, y, fe, tr->s_fcpl_team + (size_t)th * ((size_t)tr->n + 1), c0, c1);
-	if (th == 0)
-		lag_rates(tr, y, fe);
+	rhs_2d_couplers(tr, y, fe, tr->s_fcpl, c0, c1);
+	lag_rates(tr, y, fe);
 	return 0;
 }
 
@@ -1022,7 +1122,7 @@ int
 train_solve_team(double t, double a, double *y, const double *guess_fi, double *fi, int th,
     int nth, void *ctx)
 {
-	const struct train *tr = ctx;
+	const struct train *tr = team_view(ctx, th);
 	size_t c0, c1;
 
 	(void)t;
@@ -1404,8 +1504,17 @@ train_equilibrium(struct train *tr, double *y, double v_mps, double x_front_m,
 	equilibrium_place(tr, y, v_mps);
 	equilibrium_seat(tr, y, v_mps);
 	/* Balance what the force chain left out (pitch moments of the
-	 * longitudinal forces, their load transfer, the rail's irregularity). */
-	return settle(tr, y, tr->eq_acc, err, errlen);
+	 * longitudinal forces, their load transfer, the rail's irregularity),
+	 * on one thread: its many short evaluations lose on more (the same
+	 * bits either way). */
+	{
+		int threads = tr->threads, rc;
+
+		tr->threads = 1;
+		rc = settle(tr, y, tr->eq_acc, err, errlen);
+		tr->threads = threads;
+		return rc;
+	}
 }
 
 double

@@ -60,9 +60,13 @@ enum train_coupler_mode { TRAIN_COUPLER_COMPRESSION_ONLY = 0, TRAIN_COUPLER_LATC
 /*
  * Every array of struct train, once: X(element type, name, entries per car).
  * The struct's fields, train_init's allocation and train_free all come from
- * this list.  Wheelsets are 4*car + {0..3}, frames 2*car + {0, 1}.
+ * these lists: the parameters (read only once set), then the scratch the
+ * right-hand side and the stage solve write, car by car (with --threads,
+ * each thread has a copy of its own: train_set_threads).  Wheelsets are
+ * 4*car + {0..3}, frames 2*car + {0, 1}.
  */
-#define TRAIN_ARRAYS(X) \
+#define TRAIN_ARRAYS(X) TRAIN_PARAM_ARRAYS(X) TRAIN_SCRATCH_ARRAYS(X)
+#define TRAIN_PARAM_ARRAYS(X) \
 	X(int, type, 1)               /* PARAMS_TRAILER or PARAMS_MOTOR */ \
 	X(int, train_of, 1)           /* 0 leader, 1 follower */ \
 	X(double, motor, 1)           /* 1.0 for a motor car */ \
@@ -100,6 +104,10 @@ enum train_coupler_mode { TRAIN_COUPLER_COMPRESSION_ONLY = 0, TRAIN_COUPLER_LATC
 	X(double, sqrt_delta0, 4) \
 	X(double, w_weight, 4)        /* m_w*g */ \
 	X(double, w_r_inv_j, 4)       /* r/J */ \
+	X(double, eq_defl, 1)         /* train_equilibrium scratch: coupler deflections */ \
+	X(double, eq_xb, 1)           /* train_equilibrium scratch: body positions */ \
+	X(double, eq_acc, 1)          /* train_equilibrium scratch: car accelerations */
+#define TRAIN_SCRATCH_ARRAYS(X) \
 	X(double, s_tb_car, 1)        /* rhs scratch: applied T/B per car */ \
 	X(double, s_nrm, 4)          /* stage-solve scratch: normal force, */ \
 	X(double, s_sq, 4)           /* sqrt of the compression, */ \
@@ -121,10 +129,7 @@ enum train_coupler_mode { TRAIN_COUPLER_COMPRESSION_ONLY = 0, TRAIN_COUPLER_LATC
 	X(double, s_cf, 4)            /* non-zero: the creep law off its rolling form */ \
 	X(double, s_cl, 4) \
 	X(double, s_tq, 4)            /* rhs scratch: a quarter of the car's T/B force */ \
-	X(double, s_fcpl, 2)          /* rhs scratch: coupler c's force at c + 1 (n + 1 used) */ \
-	X(double, eq_defl, 1)         /* train_equilibrium scratch: coupler deflections */ \
-	X(double, eq_xb, 1)           /* train_equilibrium scratch: body positions */ \
-	X(double, eq_acc, 1)          /* train_equilibrium scratch: car accelerations */
+	X(double, s_fcpl, 2)          /* rhs scratch: coupler c's force at c + 1 (n + 1 used) */
 
 struct train {
 	int model;
@@ -135,7 +140,9 @@ struct train {
 	int threads;                /* the 2D right-hand side and stage solve split over
 	                               this many OpenMP threads (1: none; the bits do not
 	                               depend on it) */
-	double *s_fcpl_team;        /* threads > 1: thread t's couplers at t*(n + 1) */
+	struct train *team;         /* threads > 1: each thread's view (train.c: team_view) */
+	char *team_blk;             /* and its scratch arrays, team_blk_per bytes a thread */
+	size_t team_blk_per;
 	enum train_coupler_mode end_mode;
 	double u_N[2];              /* T/B command of each train (input) */
 	int nmotor[2];
@@ -201,6 +208,7 @@ void train_imex_ranges(const struct train *tr, int *nranges, size_t lo[2], size_
  * scratch it needs); 0, or -1 when out of memory.
  */
 int train_set_threads(struct train *tr, int threads);
+void train_team_exchange(double *yi, const double *const *yall, int th, int nth, void *ctx);
 int train_team_owned(int th, int nth, size_t *lo, size_t *len, int max, void *ctx);
 int train_rhs_team(double t, const double *y, double *fe, double *fi, int th, int nth, void *ctx);
 int train_solve_team(double t, double a, double *y, const double *guess_fi, double *fi, int th,
