@@ -22,6 +22,7 @@
 # others).
 set -eu
 BIN=${DYNCOUPLE_BIN:-$(cd "$(dirname "$0")/.." && pwd)/bin}
+. "$(cd "$(dirname "$0")" && pwd)/lib/timeit.sh"
 n=${BENCH_CASES:-1000}
 dur=${BENCH_DURATION:-10}
 tmp=$(mktemp -d)
@@ -41,8 +42,8 @@ BARE
 measure() {     # name command... -> "wall cpu" in $tmp/name.t
 	name=$1
 	shift
-	/usr/bin/time -f '%e %U %S' -o "$tmp/$name.time" "$@" >"$tmp/$name.out"
-	awk '{ print $1, $2 + $3 }' "$tmp/$name.time" >"$tmp/$name.t"
+	timeit "$tmp/$name.time" "$@" >"$tmp/$name.out"
+	awk '{ print $3, $1 + $2 }' "$tmp/$name.time" >"$tmp/$name.t"
 }
 load0=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)
 measure bare sh "$tmp/bare.sh" "$n" "--duration $dur"

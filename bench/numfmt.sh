@@ -9,6 +9,7 @@
 set -eu
 TOP=$(cd "$(dirname "$0")/.." && pwd)
 BIN=${DYNCOUPLE_BIN:-$TOP/bin}
+. "$(cd "$(dirname "$0")" && pwd)/lib/timeit.sh"
 TBIN=${DYNCOUPLE_TBIN:-$TOP/build/obj/t}
 REPEAT=${REPEAT:-5}
 tmp=$(mktemp -d)
@@ -23,7 +24,7 @@ run_() {
 	: >"$tmp/cpu"
 	i=0
 	while [ "$i" -lt "$REPEAT" ]; do
-		/usr/bin/time -f '%U %S' -o "$tmp/time" "$BIN/trainsim" "$@" >"$tmp/out.csv"
+		timeit "$tmp/time" "$BIN/trainsim" "$@" >"$tmp/out.csv"
 		awk '{ print $1 + $2 }' "$tmp/time" >>"$tmp/cpu"
 		i=$((i + 1))
 	done

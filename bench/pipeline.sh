@@ -5,6 +5,7 @@
 # (user + system of all four processes) of that run.
 set -eu
 BIN=${DYNCOUPLE_BIN:-$(cd "$(dirname "$0")/.." && pwd)/bin}
+. "$(cd "$(dirname "$0")" && pwd)/lib/timeit.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cat >"$tmp/pipe.sh" <<PIPE
@@ -13,8 +14,8 @@ cat >"$tmp/pipe.sh" <<PIPE
 PIPE
 best=""
 for i in 1 2 3; do
-	/usr/bin/time -f '%e %U %S' -o "$tmp/time" sh "$tmp/pipe.sh"
-	read -r wall user sys <"$tmp/time"
+	timeit "$tmp/time" sh "$tmp/pipe.sh"
+	read -r user sys wall <"$tmp/time"
 	best=$(awk -v b="$best" -v w="$wall" -v u="$user" -v s="$sys" 'BEGIN {
 		if (b == "" || w < b + 0) print w, u + s; else print b }')
 done

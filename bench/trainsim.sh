@@ -15,6 +15,7 @@ TOP=$(cd "$(dirname "$0")/.." && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 REPEAT=${REPEAT:-3}
+. "$TOP/bench/lib/timeit.sh"
 
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 # The hot loops have an AVX2 build chosen at start-up (lib/simd.h); the
@@ -29,7 +30,7 @@ best() {
 	b=""
 	i=0
 	while [ "$i" -lt "$n" ]; do
-		/usr/bin/time -f '%U %S' -o "$tmp/time" "$BIN/trainsim" --duration "$dur" --stats "$@" \
+		timeit "$tmp/time" "$BIN/trainsim" --duration "$dur" --stats "$@" \
 		    >"$tmp/out.csv" 2>"$tmp/err"
 		c=$(awk '{ print $1 + $2 }' "$tmp/time")
 		if [ -z "$b" ] || awk -v c="$c" -v b="$b" 'BEGIN { exit !(c < b) }'; then
@@ -47,7 +48,7 @@ row() {
 		if (c < 0.01) c = 0.01
 		split(st, f, " "); integ = f[3]; dt = f[5]; ev = f[8]; cars = f[14]
 		ns = ev > 0 && cars > 0 ? 1e9 * c / (ev * cars) : 0
-		printf "  %-6s dt %-7s cpu %6.2f s = %6.0fx  %9d evaluations  %5.0f ns per car and evaluation%s\n",
+		printf "  %-6s dt %-7s cpu %6.3f s = %6.0fx  %9d evaluations  %5.0f ns per car and evaluation%s\n",
 		    integ, dt, c, d / c, ev, ns, t == 0 ? "" : (d / c >= t ? " (meets " t "x)" : " (BELOW " t "x)") }'
 }
 
@@ -84,12 +85,12 @@ pair "214-car 2D, level straight track" 180 60 --train single --cars 214 --start
 echo "214-car 2D, 30 s, --threads 1 and 2 (wall clock needs 2 free cores):"
 for run in 1:passive 2:passive 2:active; do
 	th=${run%%:*} pol=${run#*:}
-	OMP_WAIT_POLICY=$pol /usr/bin/time -f '%U %S %e' -o "$tmp/time" "$BIN/trainsim" \
+	timeit "$tmp/time" env OMP_WAIT_POLICY="$pol" "$BIN/trainsim" \
 	    --duration 30 --train single --cars 214 --start-m 6000 --threads "$th" >"$tmp/th$th.csv"
 	[ "$th" = 1 ] && cp "$tmp/time" "$tmp/time1"
 	awk -v th="$th" -v pol="$pol" -v w1="$(awk '{ print $3 }' "$tmp/time1")" '{
 	    w = $3 > 0.01 ? $3 : 0.01
-	    printf "  threads %d (%s waits): cpu %.2f s, wall %.2f s = %.0fx real time", th, pol, $1 + $2, $3, 30 / w
+	    printf "  threads %d (%s waits): cpu %.3f s, wall %.3f s = %.0fx real time", th, pol, $1 + $2, $3, 30 / w
 	    if (th > 1) printf ", speed-up (wall) %.2f", w1 / w
 	    printf "\n" }' "$tmp/time"
 	if [ "$th" != 1 ]; then
@@ -98,23 +99,40 @@ for run in 1:passive 2:passive 2:active; do
 	fi
 done
 
+# The same 214 cars over 180 s on 2 threads, active waits (the start's
+# share is smaller than in 30 s).
+echo "214-car 2D, 180 s, --threads 2, active waits:"
+timeit "$tmp/time" env OMP_WAIT_POLICY=active "$BIN/trainsim" \
+    --duration 180 --train single --cars 214 --start-m 6000 --threads 2 >/dev/null
+timeit "$tmp/time1" "$BIN/trainsim" \
+    --duration 180 --train single --cars 214 --start-m 6000 >/dev/null
+awk -v w1="$(awk '{ print $3 }' "$tmp/time1")" '{
+    printf "  wall %.3f s against %.3f s on 1 thread: speed-up %.2f\n", $3, w1, w1 / ($3 > 0.01 ? $3 : 0.01) }' \
+    "$tmp/time"
+
 # The coupling pipeline (d0calc | gapref | trainsim | metrics, tanh, 2D, the
-# disturbances at their defaults), all four processes' CPU time, best of REPEAT.
-for integ in default rk4; do
-	opt=""
+# disturbances at their defaults), all four processes' CPU time, best of
+# REPEAT: free to use both cores, and on one core (taskset -c 0: what the
+# target names; the pipes' data then stays in one core's caches).
+for run in default rk4 default:pinned; do
+	integ=${run%%:*} opt="" pin=""
 	[ "$integ" = rk4 ] && opt="--integrator rk4 --dt 0.002"
+	if [ "$run" != "$integ" ]; then
+		command -v taskset >/dev/null 2>&1 || { echo "pipeline on one core: no taskset (skipped)"; continue; }
+		pin="taskset -c 0"
+	fi
 	b=""
 	i=0
 	while [ "$i" -lt "$REPEAT" ]; do
-		/usr/bin/time -f '%U %S' -o "$tmp/time" sh -c "'$BIN/d0calc' | '$BIN/gapref' --d0 - \
+		timeit "$tmp/time" $pin sh -c "'$BIN/d0calc' | '$BIN/gapref' --d0 - \
 		    --shape tanh --process couple 2>/dev/null | '$BIN/trainsim' $opt | '$BIN/metrics' >/dev/null"
 		c=$(awk '{ print $1 + $2 }' "$tmp/time")
 		if [ -z "$b" ] || awk -v c="$c" -v b="$b" 'BEGIN { exit !(c < b) }'; then b=$c; fi
 		i=$((i + 1))
 	done
-	awk -v i="$integ" -v c="$b" 'BEGIN { if (c < 0.01) c = 0.01
-		printf "pipeline d0calc|gapref|trainsim|metrics (tanh coupling, 180 s), %s: cpu %.2f s = %.0fx%s\n",
-		    i, c, 180 / c, i == "default" ? (180 / c >= 800 ? " (meets 800x)" : " (BELOW 800x)") : "" }'
+	awk -v i="$integ${pin:+, one core}" -v c="$b" -v d="$integ" 'BEGIN { if (c < 0.01) c = 0.01
+		printf "pipeline d0calc|gapref|trainsim|metrics (tanh coupling, 180 s), %s: cpu %.3f s = %.0fx%s\n",
+		    i, c, 180 / c, d == "default" ? (180 / c >= 800 ? " (meets 800x)" : " (BELOW 800x)") : "" }'
 done
 
 # Where the time goes (perf, when it can sample here): 12-car 2D, 180 s.
