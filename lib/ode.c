@@ -441,7 +441,10 @@ ode_ark_step_end(struct ode_ark *s, const struct ode_imex_system *sys, double t,
 
 	if (end_done)
 		*end_done = 0;
-#ifdef _OPENMP
+#ifndef _OPENMP
+	(void)fe_end;       /* no team without OpenMP */
+	(void)fi_end;
+#else
 	if (sys->nthreads > 1 && s->team_n > 1 && sys->owned && sys->rhs_team && sys->solve_team) {
 		int rc2 = ark_step_team(s, sys, t, h, y, fe1, fi1, fe_end, fi_end);
 
