@@ -328,10 +328,12 @@ team_status(const int *rc, int nth)
  * ode_ark_step on the system's team (ode.h): one parallel region, each
  * thread in its own workspace (fE, fI, the two stage vectors at
  * team_block + th*team_per), a barrier after each stage's solve and
- * before the last combination (a failed step leaves Y as it was).
- * RC[i][th]: thread th's status of the evaluation before stage i's solve
- * and of that solve (RC[s]: the last evaluation).  A failed stage is
- * gathered into the shared workspace (s->stage) for the caller's checks.
+ * before the last combination (a failed step leaves Y as it was), and
+ * with FE_END two more around the evaluation at the new Y.  RC[i][th]:
+ * thread th's status of the evaluation before stage i's solve and of
+ * that solve (RC[s]: the last stage's evaluation, RC[0]: the one at the
+ * new Y).  A failed stage is gathered into the shared workspace
+ * (s->stage) for the caller's checks.
  */
 static int
 ark_step_team(struct ode_ark *s, const struct ode_imex_system *sys, double t, double h,
