@@ -115,11 +115,7 @@ on_field(void *s, size_t len, void *data)
 		in->bad = 1;
 		return;
 	}
-	if (len > 0 && memchr(s, '\0', len) != NULL) {
-		snprintf(in->bad_reason, sizeof(in->bad_reason), "NUL byte in field");
-		in->bad = 1;
-		return;
-	}
+	/* (a NUL byte: parse_record's line scan) */
 	if (grow(&in->buf, &in->buf_cap, in->buf_len + len + 1, 1) != 0 ||
 	    grow(&in->offs, &in->offs_cap, (size_t)in->nfields + 1,
 	    sizeof(size_t)) != 0) {
@@ -267,10 +263,20 @@ parse_record(struct csvin *in)
 			}
 		}
 		start = in->chunk_pos;
-		end = start;
-		while (end < in->chunk_len && in->chunk[end] != '\n' &&
-		    in->chunk[end] != '\r')
-			end++;
+		{
+			/* the line's end: the first LF or CR (memchr: vector code) */
+			const unsigned char *p = in->chunk + start, *nl, *cr;
+			size_t avail = in->chunk_len - start;
+
+			nl = memchr(p, '\n', avail);
+			cr = memchr(p, '\r', nl ? (size_t)(nl - p) : avail);
+			end = start + (size_t)(cr ? cr - p : nl ? nl - p : (ptrdiff_t)avail);
+			/* A NUL is in one of the line's fields (no separator is NUL). */
+			if (!in->bad && memchr(p, '\0', end - start) != NULL) {
+				snprintf(in->bad_reason, sizeof(in->bad_reason), "NUL byte in field");
+				in->bad = 1;
+			}
+		}
 		if (end < in->chunk_len) {
 			/* CR, LF and CRLF each end one line (libcsv ends a
 			 * record at a lone CR too); the LF of a CRLF comes

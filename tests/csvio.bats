@@ -28,6 +28,12 @@ setup() {
 	assert_output 'csvcat: <stdin>:3: expected 2 fields, found 1'
 	run -1 "$CAT" < <(printf 'a,b\n1,2\n\n4,x\0y\n')
 	assert_output 'csvcat: <stdin>:4: NUL byte in field'
+	# in a quoted field over two lines: the line of the NUL; a CR ends a
+	# line as LF does
+	run -1 "$CAT" < <(printf 'a,b\n1,"x\0\ny"\n')
+	assert_output 'csvcat: <stdin>:2: NUL byte in field'
+	run -1 "$CAT" < <(printf 'a,b\r1,2\r3,x\0\r')
+	assert_output 'csvcat: <stdin>:3: NUL byte in field'
 	run -1 "$CAT" < <(printf 'a,b\n1,a"b\n')
 	assert_output --partial '<stdin>:2: malformed quoting'
 	run -1 "$CAT" < <(printf 'a,b\n1,"ab\n')
