@@ -13,6 +13,7 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <stdint.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -221,6 +222,28 @@ refill(struct csvin *in)
 	return 0;
 }
 
+/* 1 when the LEN bytes at P have no quote, space or tab (so no field of
+ * them is quoted or has blanks for libcsv to trim). */
+static int
+plain_line(const unsigned char *p, size_t len)
+{
+	return memchr(p, '"', len) == NULL && memchr(p, ' ', len) == NULL &&
+	    memchr(p, '\t', len) == NULL;
+}
+
+/* The fields of the plain line of LEN bytes at P, to on_field. */
+static void
+split_line(struct csvin *in, const unsigned char *p, size_t len)
+{
+	const unsigned char *stop = p + len, *comma;
+
+	while ((comma = memchr(p, ',', (size_t)(stop - p))) != NULL) {
+		on_field((void *)(uintptr_t)p, (size_t)(comma - p), in);
+		p = comma + 1;
+	}
+	on_field((void *)(uintptr_t)p, (size_t)(stop - p), in);
+}
+
 /*
  * Parses input until one record is complete.  Returns 1 (a record is in
  * buf/offs), 0 (end of input) or -1 (error, message set).
@@ -287,11 +310,22 @@ parse_record(struct csvin *in)
 				eol = !(end == start && in->last_cr);
 			end++;
 		}
-		if (in->open_line == 0 && end > start && in->chunk[start] != '\n' &&
-		    in->chunk[start] != '\r')
+		if (in->open_line == 0 && eol && end - start >= 2 && plain_line(in->chunk + start,
+		    end - start - 1)) {
+			/* a whole record on one line, none of its fields quoted or
+			 * padded: the fields are the bytes between the commas, as
+			 * libcsv would give them (tests/c/csvfast_check.c) */
 			in->open_line = in->lines_done + 1;
-		fed = csv_parse(&in->parser, in->chunk + start, end - start,
-		    on_field, on_row, in);
+			split_line(in, in->chunk + start, end - start - 1);
+			on_row(in->chunk[end - 1], in);
+			fed = end - start;
+		} else {
+			if (in->open_line == 0 && end > start && in->chunk[start] != '\n' &&
+			    in->chunk[start] != '\r')
+				in->open_line = in->lines_done + 1;
+			fed = csv_parse(&in->parser, in->chunk + start, end - start,
+			    on_field, on_row, in);
+		}
 		if (fed != end - start) {
 			in_err(in, "%s:%ld: malformed quoting (%s)", in->name,
 			    in->lines_done + 1, csv_strerror(csv_error(&in->parser)));

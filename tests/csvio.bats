@@ -76,6 +76,14 @@ setup() {
 	assert_output --regexp '^[0-9]+ special and [0-9]+ random values: 0 not the same double as %.17g, 0 not shortest, 0 not nearest, 0 bad form; [0-9]+ shorter than the %.Pg loop.s$'
 }
 
+@test "csvio: plain lines split without libcsv give libcsv's fields (3000 random files)" {
+	# Oracle: libcsv alone with the reader's options; tests/c/csvfast_check.c
+	# says which files (quoted fields, blanks, empty lines, LF/CRLF/CR,
+	# past the 64 KB chunk).  The same header and fields, record by record.
+	run -0 "$TBIN/csvfast_check" 3000 7
+	assert_output --regexp '^3000 files \([0-9]+ past 64 KB\): 0 not as libcsv$'
+}
+
 @test "csvio: numbers read as strtod reads them, fast path or not (1e6 of each random kind + special)" {
 	# Oracle: strtod alone (the reader before Clinger's fast path);
 	# tests/c/numparse_check.c says which strings.  Same status, same bits.
