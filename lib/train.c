@@ -24,6 +24,16 @@
 #include "train.h"
 #include "wheelrail.h"
 
+/*
+ * The 2D layout's 17 blocks (train.h) by their entries per car: the
+ * positions (body x, z, theta; frame x, z, theta; wheelset x, z), the
+ * same velocities, the wheelsets' spins.  train_init's offsets follow it;
+ * the kinematics (the first POSITION_BLOCKS) and a thread's share of the
+ * state read it.
+ */
+static const int block_per[17] = { 1, 1, 1, 2, 2, 2, 4, 4, 1, 1, 1, 2, 2, 2, 4, 4, 4 };
+#define POSITION_BLOCKS 8
+
 /* Velocity floor in the creepage's denominator (the model is for running trains). */
 #define TRAIN_VMIN_MPS 0.5
 
@@ -210,6 +220,7 @@ train_init(struct train *tr, int model, const struct model_params *p,
 	tr->inv_nmotor[0] = 1.0 / tr->nmotor[0];
 	tr->inv_nmotor[1] = tr->ntrains == 2 ? 1.0 / tr->nmotor[1] : 0.0;
 	if (model == TRAIN_MODEL_2D) {
+		/* block_per's order and sizes */
 		tr->o_bx = 0;
 		tr->o_bz = nn;
 		tr->o_bth = 2 * nn;
@@ -701,12 +712,11 @@ team_cars(const struct train *tr, int th, int nth, size_t *c0, size_t *c1)
 static void
 kinematics_cars(const struct train *tr, const double *y, double *dydt, size_t c0, size_t c1)
 {
-	static const int per[8] = { 1, 1, 1, 2, 2, 2, 4, 4 };
 	size_t at = 0, n = (size_t)tr->n;
 	int b;
 
-	for (b = 0; b < 8; b++) {
-		size_t m = (size_t)per[b];
+	for (b = 0; b < POSITION_BLOCKS; b++) {
+		size_t m = (size_t)block_per[b];
 
 		memcpy(dydt + at + m * c0, y + tr->o_v + at + m * c0, m * (c1 - c0) * sizeof *dydt);
 		at += m * n;
@@ -1042,14 +1052,13 @@ train_solve_stiff(double t, double a, double *y, const double *guess, const doub
 int
 train_team_owned(int th, int nth, size_t *lo, size_t *len, int max, void *ctx)
 {
-	static const int per[17] = { 1, 1, 1, 2, 2, 2, 4, 4, 1, 1, 1, 2, 2, 2, 4, 4, 4 };
 	const struct train *tr = ctx;
 	size_t c0, c1, at = 0, n = (size_t)tr->n;
 	int b, nr = 0;
 
 	team_cars(tr, th, nth, &c0, &c1);
 	for (b = 0; b < 17 && nr < max - 1; b++) {
-		size_t m = (size_t)per[b];
+		size_t m = (size_t)block_per[b];
 
 		if (c1 > c0) {
 			lo[nr] = at + m * c0;
