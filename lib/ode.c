@@ -352,7 +352,7 @@ ark_step_team(struct ode_ark *s, const struct ode_imex_system *sys, double t, do
 		double *ws = s->team_block + (size_t)th * s->team_per;
 		double *fe = ws, *fi = ws + (size_t)S * s->dim, *ys = ws + (size_t)2 * S * s->dim;
 		size_t lo[ODE_TEAM_RANGES], len[ODE_TEAM_RANGES];
-		int nr = sys->owned(th, nt, lo, len, ODE_TEAM_RANGES, sys->params);
+		int nr = sys->begin(th, nt, lo, len, ODE_TEAM_RANGES, sys->params);
 		struct ark_terms tm;
 
 		for (j = 0; j < S; j++) {
@@ -447,7 +447,7 @@ ode_ark_step_end(struct ode_ark *s, const struct ode_imex_system *sys, double t,
 	(void)fe_end;       /* no team without OpenMP */
 	(void)fi_end;
 #else
-	if (sys->nthreads > 1 && s->team_n > 1 && sys->owned && sys->rhs_team && sys->solve_team) {
+	if (sys->nthreads > 1 && s->team_n > 1 && sys->begin && sys->rhs_team && sys->solve_team) {
 		int rc2 = ark_step_team(s, sys, t, h, y, fe1, fi1, fe_end, fi_end);
 
 		if (end_done)

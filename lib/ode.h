@@ -97,9 +97,11 @@ struct ode_imex_system {
 	 * Optional: a step on NTHREADS > 1 OpenMP threads, one parallel
 	 * region a step (ode_ark_step then calls only these), each thread in
 	 * a workspace of its own (ode_ark_team_init) so that no two threads
-	 * write near each other.  OWNED gives the entries thread TH of NTH
-	 * owns (at most MAX ranges, ascending, disjoint), the last one shared:
-	 * every thread carries it, thread 0 writes it to Y.  Each thread
+	 * write near each other.  BEGIN, called by each thread at the start
+	 * of each step (the system's per-thread setup for the step), gives
+	 * the entries thread TH of NTH owns (at most MAX ranges, ascending,
+	 * disjoint), the last one shared: every thread carries it, thread 0
+	 * writes it to Y.  Each thread
 	 * combines the stages in its entries, then EXCHANGE (after a barrier:
 	 * every thread's stage of the same number in YALL) copies into its
 	 * stage what it reads of the others', and RHS_TEAM and SOLVE_TEAM (the
@@ -110,7 +112,7 @@ struct ode_imex_system {
 	 * ownership follows the order of the entries a status names.
 	 */
 	int nthreads;
-	int (*owned)(int th, int nth, size_t *lo, size_t *len, int max, void *params);
+	int (*begin)(int th, int nth, size_t *lo, size_t *len, int max, void *params);
 	void (*exchange)(double *yi, const double *const *yall, int th, int nth, void *params);
 	int (*rhs_team)(double t, const double *y, double *fe, double *fi, int th, int nth,
 	    void *params);
@@ -118,7 +120,7 @@ struct ode_imex_system {
 	    int th, int nth, void *params);
 };
 
-/* The most ranges OWNED may give, the most threads of a team step. */
+/* The most ranges BEGIN may give, the most threads of a team step. */
 #define ODE_TEAM_RANGES 32
 #define ODE_TEAM_MAX 256
 

@@ -163,7 +163,7 @@ sim_init(struct sim *s, const struct model_params *p, const struct consist *cons
 	train_imex_ranges(&s->train, &s->isys.nranges, s->isys.range_lo, s->isys.range_len);
 	/* 2D on several threads: one parallel region a step (lib/ode.h). */
 	s->isys.nthreads = s->train.threads;
-	s->isys.owned = train_team_owned;
+	s->isys.begin = train_team_begin;
 	s->isys.rhs_team = train_rhs_team;
 	s->isys.solve_team = train_solve_team;
 	s->isys.exchange = train_team_exchange;

@@ -103,8 +103,9 @@ train_set_threads(struct train *tr, int threads)
  * Thread TH's view of TR: TR itself, but with the thread's own copy of the
  * scratch arrays (which persist from one call to the next: the stage
  * solve starts from its last compressions), so that no two threads write
- * near each other (doc/performance.md).  Refreshed from TR at each call,
- * whatever TR's mutable fields (commands, coupler mode) became.
+ * near each other (doc/performance.md).  Refreshed from TR here, whatever
+ * TR's mutable fields (commands, coupler mode) became: once a parallel
+ * region (an evaluation split over the threads; a team step's begin).
  */
 static const struct train *
 team_view(const struct train *tr, int th)
@@ -1043,19 +1044,21 @@ train_solve_stiff(double t, double a, double *y, const double *guess, const doub
 }
 
 /*
- * A team step (ode.h): thread TH of NTH owns the entries of its cars
- * (team_cars) in each of the 17 per-car blocks of the layout (train.h:
- * positions, velocities, spins); every thread carries the two lag states
- * too (the last range: each thread's T/B forces read them), thread 0
- * writes them.
+ * A team step (ode.h) begins: thread TH's view is refreshed for the step
+ * (the commands and the coupler mode change between steps only), and the
+ * thread owns the entries of its cars (team_cars) in each of the 17
+ * per-car blocks of the layout (block_per); every thread carries the two
+ * lag states too (the last range: each thread's T/B forces read them),
+ * thread 0 writes them.
  */
 int
-train_team_owned(int th, int nth, size_t *lo, size_t *len, int max, void *ctx)
+train_team_begin(int th, int nth, size_t *lo, size_t *len, int max, void *ctx)
 {
 	const struct train *tr = ctx;
 	size_t c0, c1, at = 0, n = (size_t)tr->n;
 	int b, nr = 0;
 
+	(void)team_view(tr, th);
 	team_cars(tr, th, nth, &c0, &c1);
 	for (b = 0; b < 17 && nr < max - 1; b++) {
 		size_t m = (size_t)block_per[b];
@@ -1112,10 +1115,17 @@ train_team_exchange(double *yi, const double *const *yall, int th, int nth, void
 		copy_coupler_body(tr, yi, yall[team_owner(tr, c1, nth)], c1);
 }
 
+/* Thread TH's view as train_team_begin left it for this step. */
+static const struct train *
+team_current(const struct train *tr, int th)
+{
+	return tr->team != NULL ? &tr->team[th] : tr;
+}
+
 int
 train_rhs_team(double t, const double *y, double *fe, double *fi, int th, int nth, void *ctx)
 {
-	const struct train *tr = team_view(ctx, th);
+	const struct train *tr = team_current(ctx, th);
 	size_t c0, c1;
 
 	(void)t;
@@ -1131,7 +1141,7 @@ int
 train_solve_team(double t, double a, double *y, const double *guess_fi, double *fi, int th,
     int nth, void *ctx)
 {
-	const struct train *tr = team_view(ctx, th);
+	const struct train *tr = team_current(ctx, th);
 	size_t c0, c1;
 
 	(void)t;

@@ -202,14 +202,16 @@ void train_imex_ranges(const struct train *tr, int *nranges, size_t lo[2], size_
 /*
  * The 2D model's step on several threads (ode_imex_system's team
  * functions): the cars split into NTH contiguous parts, thread TH owns
- * its part's entries (and thread 0 the lag states); each thread
- * evaluates and solves its own cars, the couplers between two parts in
- * both.  train_set_threads sets the number of threads (and the coupler
- * scratch it needs); 0, or -1 when out of memory.
+ * its part's entries (every thread carries the lag states, thread 0
+ * writes them); each thread evaluates and solves its own cars with its
+ * own copy of the scratch arrays, the couplers between two parts in
+ * both, and train_team_exchange copies into its stage the neighbouring
+ * parts' end bodies.  train_set_threads sets the number of threads (and
+ * allocates those copies); 0, or -1 when out of memory.
  */
 int train_set_threads(struct train *tr, int threads);
 void train_team_exchange(double *yi, const double *const *yall, int th, int nth, void *ctx);
-int train_team_owned(int th, int nth, size_t *lo, size_t *len, int max, void *ctx);
+int train_team_begin(int th, int nth, size_t *lo, size_t *len, int max, void *ctx);
 int train_rhs_team(double t, const double *y, double *fe, double *fi, int th, int nth, void *ctx);
 int train_solve_team(double t, double a, double *y, const double *guess_fi, double *fi, int th,
     int nth, void *ctx);
