@@ -353,6 +353,7 @@ ark_step_team(struct ode_ark *s, const struct ode_imex_system *sys, double t, do
 		double *fe = ws, *fi = ws + (size_t)S * s->dim, *ys = ws + (size_t)2 * S * s->dim;
 		size_t lo[ODE_TEAM_RANGES], len[ODE_TEAM_RANGES];
 		int nr = sys->begin(th, nt, lo, len, ODE_TEAM_RANGES, sys->params);
+		int nw = th == 0 ? nr : nr - 1;     /* the ranges it writes to shared arrays */
 		struct ark_terms tm;
 
 		for (j = 0; j < S; j++) {
@@ -378,7 +379,7 @@ ark_step_team(struct ode_ark *s, const struct ode_imex_system *sys, double t, do
 #pragma omp barrier
 			if ((r = team_status(rcs[i], nt)) != 0) {
 				/* the failed stage, whole, for the caller's checks */
-				for (j = 0; j < nr - 1 || (th == 0 && j < nr); j++)
+				for (j = 0; j < nw; j++)
 					memcpy(s->ys[i & 1] + lo[j], yi + lo[j], len[j] * sizeof *yi);
 				if (th == 0) {
 					reached = i;
@@ -394,8 +395,7 @@ ark_step_team(struct ode_ark *s, const struct ode_imex_system *sys, double t, do
 			rcs[i][th] = r;
 #pragma omp barrier
 			if ((r = team_status(rcs[i], nt)) == 0) {
-				/* the shared last range: written by thread 0 only */
-				for (j = 0; j < nr - 1 || (th == 0 && j < nr); j++)
+				for (j = 0; j < nw; j++)
 					stage_sum(y, y, &tm, sys, tb->b, tb->b, tb->s, h, lo[j], lo[j] + len[j]);
 			} else if (th == 0)
 				status = r;
@@ -405,7 +405,7 @@ ark_step_team(struct ode_ark *s, const struct ode_imex_system *sys, double t, do
 		if (fe_end && i == tb->s && r == 0) {
 #pragma omp barrier
 			r = sys->rhs_team(t + h, y, fe, fi, th, nt, sys->params);
-			for (j = 0; j < nr - 1 || (th == 0 && j < nr); j++) {
+			for (j = 0; j < nw; j++) {
 				memcpy(fe_end + lo[j], fe + lo[j], len[j] * sizeof *fe);
 				memcpy(fi_end + lo[j], fi + lo[j], len[j] * sizeof *fi);
 			}
