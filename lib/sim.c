@@ -341,7 +341,7 @@ sim_control(struct sim *s)
 
 			if (s->dydt_valid)
 				s->dydt[j] = rate;
-			if (s->fe && (s->fe_valid || s->dydt_valid))
+			if (s->fe)
 				s->fe[j] = rate;
 		}
 	}
