@@ -123,12 +123,12 @@ irregularity_build(struct irregularity *irr, const struct irregularity_params *p
 	for (j = 1; j < n / 2; j++) {
 		double om = j * dom, phi = 2.0 * M_PI * gsl_rng_uniform(rng);
 		double lam = 2.0 * M_PI / om;
-		double amp = 0.0;
 
 		/* out of the band (most bins: lambda < 1 m at a 5 cm step) the bin
 		 * stays zero, its phase drawn all the same */
 		if (lam >= p->lambda_min_m && lam <= p->lambda_max_m) {
-			amp = sqrt(2.0 * psd_m2(p, om) * dom);
+			double amp = sqrt(2.0 * psd_m2(p, om) * dom);
+
 			irr->eta_m[j] = 0.5 * amp * cos(phi);
 			irr->eta_m[n - j] = 0.5 * amp * sin(phi);
 		}
