@@ -7,7 +7,6 @@
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("vect-cost-model=cheap")
 #endif
-#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -1009,38 +1008,19 @@ solve_stiff_range(const struct train *tr, double a, double *y, const double *gue
 	return 0;
 }
 
-/* The stage solve over every wheelset, split over the threads like the
- * right-hand side; the first failing wheelset wins, whatever the split. */
+/* The stage solve over every wheelset (the team step splits it over the
+ * threads: train_solve_team). */
 int
 train_solve_stiff(double t, double a, double *y, const double *guess, const double *guess_fi,
     double *fi, void *ctx)
 {
 	const struct train *tr = ctx;
-	size_t nw = 4 * (size_t)tr->n;
-	int rc = 0;
 
 	(void)t;
 	(void)guess;    /* its compressions: s_sq holds them, without a track look-up */
 	if (tr->model != TRAIN_MODEL_2D)
 		return 0;
-#ifdef _OPENMP
-	if (tr->threads > 1) {
-		int first = INT_MAX;
-
-#pragma omp parallel num_threads(tr->threads) reduction(min: first)
-		{
-			size_t nt = (size_t)omp_get_num_threads(), th = (size_t)omp_get_thread_num();
-			size_t c0 = tr->n * th / nt, c1 = tr->n * (th + 1) / nt;
-			int r = solve_stiff_range(team_view(tr, (int)th), a, y, guess_fi, fi, 4 * c0, 4 * c1);
-
-			if (r != 0 && r < first)
-				first = r;
-		}
-		return first == INT_MAX ? 0 : first;
-	}
-#endif
-	rc = solve_stiff_range(tr, a, y, guess_fi, fi, 0, nw);
-	return rc;
+	return solve_stiff_range(tr, a, y, guess_fi, fi, 0, 4 * (size_t)tr->n);
 }
 
 /*
