@@ -71,6 +71,9 @@ pair() {
 track="--track $TOP/data/track-synthetic.csv"
 # shellcheck disable=SC2086
 pair "12-car 2D, synthetic track" 180 1000 --train coupled $track
+# kept for the profile's bound on the ratio (below)
+cp "$tmp/cpu.new" "$tmp/cpu12.default"
+cp "$tmp/cpu" "$tmp/cpu12.rk4"
 # The lumped model is too fast for 180 s to time (10 ms clock): 1800 s on
 # the level default track (the synthetic one is 12.5 km).
 pair "12-car lumped, level track (default rk4 1e-2)" 1800 0 --train coupled --model lumped
@@ -137,11 +140,20 @@ done
 
 # Where the time goes (perf, when it can sample here): 12-car 2D, 180 s.
 if command -v perf >/dev/null 2>&1 &&
-    perf record -q -F 2000 -o "$tmp/perf.data" "$BIN/trainsim" --duration 180 --train coupled \
+    perf record -q -F 10000 -o "$tmp/perf.data" "$BIN/trainsim" --duration 180 --train coupled \
     $track >/dev/null 2>"$tmp/perf.err"; then
 	echo "profile, 12-car 2D, default integrator (perf, share of the samples):"
-	perf report -i "$tmp/perf.data" --no-children --stdio 2>/dev/null |
-	    awk '/^ +[0-9.]+%/ && n < 10 { printf "  %7s  %s\n", $1, $NF; n++ }'
+	perf report -i "$tmp/perf.data" --no-children --stdio 2>/dev/null >"$tmp/perf.txt"
+	awk '/^ +[0-9.]+%/ && n < 10 { printf "  %7s  %s\n", $1, $NF; n++ }' "$tmp/perf.txt"
+	# The most the 3x target could get from the stage solves: the ratio if
+	# they took no time at all (the rest of the default step, RK4 as timed
+	# above).  Below 3, no cheaper solve reaches 3x at this step and method.
+	awk -v a="$(cat "$tmp/cpu12.default")" -v b="$(cat "$tmp/cpu12.rk4")" '
+	    /^ +[0-9.]+%/ && $NF ~ /^solve_stiff/ { s = $1; sub("%", "", s); share += s }
+	    END { if (share > 0 && share < 100) {
+		rest = a * (1 - share / 100)
+		printf "  stage solves %.1f %% of the samples: the rest of the step %.3f s, so with free solves the ratio would be at most %.2f\n",
+		    share, rest, b / rest } }' "$tmp/perf.txt"
 else
 	echo "profile: perf not available or not allowed here (skipped)"
 fi
