@@ -117,17 +117,29 @@ sim_init(struct sim *s, const struct model_params *p, const struct consist *cons
 	 * the front can be at the end (10 % above the speed, plus 100 m). */
 	x_lo = cfg->start_m - len - 10.0;
 	x_hi = cfg->start_m + 1.1 * cfg->speed_mps * cfg->duration_s + 100.0;
+	/* (the file's name first when it was read from one; the remedy last,
+	 * the limit rounded towards what fits) */
 	if (x_lo < track_start_m(track)) {
-		snprintf(err, errlen, "track starts at %s m; the train at t = 0 needs "
-		    "it from %s m (start %s m minus its length)",
-		    numfmt_text(track_start_m(track)).s, numfmt_text(x_lo).s,
-		    numfmt_text(cfg->start_m).s);
+		snprintf(err, errlen, "%s%strack starts at %s m; the train at t = 0 needs "
+		    "it from %.1f m (start %s m minus its length and 10 m): a start of "
+		    "at least %.1f m fits", track->name ? track->name : "",
+		    track->name ? ": " : "", numfmt_text(track_start_m(track)).s, x_lo,
+		    numfmt_text(cfg->start_m).s,
+		    ceil((cfg->start_m + track_start_m(track) - x_lo) * 10.0) / 10.0);
 		goto fail;
 	}
 	if (x_hi > track_end_m(track)) {
-		snprintf(err, errlen, "track ends at %s m; the run needs it up to %s m "
+		double fits = (track_end_m(track) - 100.0 - cfg->start_m) /
+		    (1.1 * cfg->speed_mps);
+
+		snprintf(err, errlen, "%s%strack ends at %s m; the run needs it up to %.1f m "
 		    "(start + 1.1*speed*duration + 100 m): track shorter than the run",
-		    numfmt_text(track_end_m(track)).s, numfmt_text(x_hi).s);
+		    track->name ? track->name : "", track->name ? ": " : "",
+		    numfmt_text(track_end_m(track)).s, x_hi);
+		if (fits > 0.0)
+			snprintf(err + strlen(err), errlen - strlen(err),
+			    "; at this start and speed a duration of at most %.1f s fits",
+			    floor(fits * 10.0) / 10.0);
 		goto fail;
 	}
 	/* The lumped model has no wheelsets: no irregularity table to build. */

@@ -34,6 +34,7 @@ track_free(struct track *t)
 	free(t->cos_slope);
 	free(t->curve_per_weight);
 	free(t->cell_row);
+	free(t->name);
 	memset(t, 0, sizeof *t);
 }
 
@@ -160,6 +161,11 @@ track_read(struct track *t, const char *path, char *err, size_t errlen)
 	}
 	if (track_from_arrays(t, n, xs, gs, rs, err, errlen) < 0)
 		goto out;
+	if ((t->name = strdup(csvin_name(in))) == NULL) {
+		track_free(t);
+		snprintf(err, errlen, "%s: out of memory", csvin_name(in));
+		goto out;
+	}
 	status = 0;
 	goto out;
 fail:

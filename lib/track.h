@@ -28,9 +28,11 @@ struct track {
 	double cell_m, inv_cell;    /* cell index: first row of each cell */
 	size_t ncell;
 	size_t *cell_row;
+	char *name;                 /* the file it was read from (for messages), or NULL */
 };
 
-/* Reads PATH. Returns 0, or -1 with "file:line: column: reason" in ERR. */
+/* Reads PATH (NULL: standard input), its name kept in t->name.  Returns 0,
+ * or -1 with "file:line: column: reason" in ERR. */
 int track_read(struct track *t, const char *path, char *err, size_t errlen);
 
 /* A track from arrays (tests, generated tracks).  Returns 0 or -1. */

@@ -127,7 +127,7 @@ cases() {
 	[ "${#lines[@]}" -eq 3 ]
 	assert_line --index 1 --partial "exp,decouple,80,31,"
 	assert_line --index 2 --partial "exp,decouple,60,31,"
-	[ "${stderr_lines[0]}" = "dcsweep: $T/c.csv:3: trainsim: track ends at 12500 m; the run needs it up to 17322.222222222223 m (start + 1.1*speed*duration + 100 m): track shorter than the run" ]
+	[ "${stderr_lines[0]}" = "dcsweep: $T/c.csv:3: trainsim: $TRACK: track ends at 12500 m; the run needs it up to 17322.2 m (start + 1.1*speed*duration + 100 m): track shorter than the run; at this start and speed a duration of at most 60.5 s fits" ]
 	[ "${stderr_lines[1]}" = "dcsweep: 1 of 3 cases failed (named above); the table has the other 2" ]
 }
 
