@@ -723,11 +723,21 @@ kinematics_cars(const struct train *tr, const double *y, double *dydt, size_t c0
 	}
 }
 
-static int
-rhs_2d(const struct train *tr, const double *y, double *dydt, double *fi, enum rhs_part part)
+/* The 2D model's right-hand side on the calling thread, every car. */
+static void
+rhs_2d_serial(const struct train *tr, const double *y, double *dydt, double *fi,
+    enum rhs_part part)
 {
 	const size_t n = (size_t)tr->n;
 
+	kinematics_cars(tr, y, dydt, 0, n);
+	rhs_2d_cars(tr, y, dydt, fi, part, 0, n);
+	rhs_2d_couplers(tr, y, dydt, tr->s_fcpl, 0, n);
+}
+
+static int
+rhs_2d(const struct train *tr, const double *y, double *dydt, double *fi, enum rhs_part part)
+{
 #ifdef _OPENMP
 	if (tr->threads > 1) {
 #pragma omp parallel num_threads(tr->threads)
@@ -745,9 +755,7 @@ rhs_2d(const struct train *tr, const double *y, double *dydt, double *fi, enum r
 		return 0;
 	}
 #endif
-	kinematics_cars(tr, y, dydt, 0, n);
-	rhs_2d_cars(tr, y, dydt, fi, part, 0, n);
-	rhs_2d_couplers(tr, y, dydt, tr->s_fcpl, 0, n);
+	rhs_2d_serial(tr, y, dydt, fi, part);
 	return 0;
 }
 
@@ -1266,6 +1274,15 @@ settle_residual(const struct train *tr, const double *dydt, const double *acc, i
  * iteration, a contraction as the couplers are softer than the
  * suspensions).  Converges to 1e-11 m/s^2 in a few iterations.
  */
+/* settle's evaluations, on one thread whatever tr->threads: its many short
+ * evaluations lose on more (the same bits as any split of the cars). */
+static void
+settle_rhs(const struct train *tr, const double *y, double *dydt)
+{
+	rhs_2d_serial(tr, y, dydt, NULL, RHS_TOTAL);
+	lag_rates(tr, y, dydt);
+}
+
 static int
 settle(struct train *tr, double *y, const double *acc, char *err, size_t errlen)
 {
@@ -1284,7 +1301,7 @@ settle(struct train *tr, double *y, const double *acc, char *err, size_t errlen)
 	for (it = 0; it < 40; it++) {
 		double rmax = 0.0;
 
-		train_rhs(0.0, y, r0, tr);
+		settle_rhs(tr, y, r0);
 		for (i = 0; i < n; i++)
 			for (j = 0; j < SETTLE_N; j++) {
 				double rv = settle_residual(tr, r0, acc, i, j);
@@ -1300,7 +1317,7 @@ settle(struct train *tr, double *y, const double *acc, char *err, size_t errlen)
 
 			for (i = parity; i < n; i += 2)
 				y[settle_index(tr, i, col)] += h[col];
-			train_rhs(0.0, y, r1, tr);
+			settle_rhs(tr, y, r1);
 			for (i = parity; i < n; i += 2) {
 				y[settle_index(tr, i, col)] -= h[col];
 				for (k = 0; k < SETTLE_N; k++)
@@ -1503,17 +1520,8 @@ train_equilibrium(struct train *tr, double *y, double v_mps, double x_front_m,
 	equilibrium_place(tr, y, v_mps);
 	equilibrium_seat(tr, y, v_mps);
 	/* Balance what the force chain left out (pitch moments of the
-	 * longitudinal forces, their load transfer, the rail's irregularity),
-	 * on one thread: its many short evaluations lose on more (the same
-	 * bits either way). */
-	{
-		int threads = tr->threads, rc;
-
-		tr->threads = 1;
-		rc = settle(tr, y, tr->eq_acc, err, errlen);
-		tr->threads = threads;
-		return rc;
-	}
+	 * longitudinal forces, their load transfer, the rail's irregularity). */
+	return settle(tr, y, tr->eq_acc, err, errlen);
 }
 
 double
