@@ -62,6 +62,7 @@ pair() {
 	best "$dur" "$n" "$@"
 	row "$name" "$dur" "$target"
 	cp "$tmp/cpu" "$tmp/cpu.new"
+	cp "$tmp/stats" "$tmp/stats.new"
 	best "$dur" "$n" "$@" --integrator rk4 --dt 0.002
 	row "$name" "$dur" 0
 	awk -v a="$(cat "$tmp/cpu.new")" -v b="$(cat "$tmp/cpu")" 'BEGIN {
@@ -71,9 +72,11 @@ pair() {
 track="--track $TOP/data/track-synthetic.csv"
 # shellcheck disable=SC2086
 pair "12-car 2D, synthetic track" 180 1000 --train coupled $track
-# kept for the profile's bound on the ratio (below)
+# kept for the profile's bounds on the ratio (below)
 cp "$tmp/cpu.new" "$tmp/cpu12.default"
 cp "$tmp/cpu" "$tmp/cpu12.rk4"
+cp "$tmp/stats.new" "$tmp/stats12.default"
+cp "$tmp/stats" "$tmp/stats12.rk4"
 # The lumped model is too fast for 180 s to time (10 ms clock): 1800 s on
 # the level default track (the synthetic one is 12.5 km).
 pair "12-car lumped, level track (default rk4 1e-2)" 1800 0 --train coupled --model lumped
@@ -145,15 +148,38 @@ if command -v perf >/dev/null 2>&1 &&
 	echo "profile, 12-car 2D, default integrator (perf, share of the samples):"
 	perf report -i "$tmp/perf.data" --no-children --stdio 2>/dev/null >"$tmp/perf.txt"
 	awk '/^ +[0-9.]+%/ && n < 10 { printf "  %7s  %s\n", $1, $NF; n++ }' "$tmp/perf.txt"
-	# The most the 3x target could get from the stage solves: the ratio if
-	# they took no time at all (the rest of the default step, RK4 as timed
-	# above).  Below 3, no cheaper solve reaches 3x at this step and method.
-	awk -v a="$(cat "$tmp/cpu12.default")" -v b="$(cat "$tmp/cpu12.rk4")" '
-	    /^ +[0-9.]+%/ && $NF ~ /^solve_stiff/ { s = $1; sub("%", "", s); share += s }
+	# The most the 3x target could get from the stage solves, RK4 as timed
+	# above: the ratio if they took no time at all (the rest of the
+	# default step alone), and if each cost only the wheel-rail contacts
+	# that RK4 evaluates in its right-hand side (RK4's rhs_2d_cars per
+	# evaluation less the default's, whose evaluations include the step's
+	# first, with the contacts: so this underestimates the contacts and
+	# overestimates the ratio).  Below 3, no cheaper solve reaches 3x at
+	# this step and method.
+	: >"$tmp/perf-rk4.txt"
+	if perf record -q -F 10000 -o "$tmp/perf-rk4.data" "$BIN/trainsim" --duration 180 --train coupled \
+	    $track --integrator rk4 --dt 0.002 >/dev/null 2>>"$tmp/perf.err"; then
+		perf report -i "$tmp/perf-rk4.data" --no-children --stdio 2>/dev/null >"$tmp/perf-rk4.txt"
+	fi
+	awk -v a="$(cat "$tmp/cpu12.default")" -v b="$(cat "$tmp/cpu12.rk4")" \
+	    -v sa="$(cat "$tmp/stats12.default")" -v sr="$(cat "$tmp/stats12.rk4")" '
+	    function pct(x) { sub("%", "", x); return x + 0 }
+	    FNR == 1 { file++ }
+	    /^ +[0-9.]+%/ && file == 1 && $NF ~ /^solve_stiff/ { share += pct($1) }
+	    /^ +[0-9.]+%/ && file == 1 && $NF ~ /^rhs_2d_cars/ { cars_a += pct($1) }
+	    /^ +[0-9.]+%/ && file == 2 && $NF ~ /^rhs_2d_cars/ { cars_r += pct($1) }
 	    END { if (share > 0 && share < 100) {
 		rest = a * (1 - share / 100)
 		printf "  stage solves %.1f %% of the samples: the rest of the step %.3f s, so with free solves the ratio would be at most %.2f\n",
-		    share, rest, b / rest } }' "$tmp/perf.txt"
+		    share, rest, b / rest
+		split(sa, f, " "); ea = f[8]; ns = f[11]
+		split(sr, g, " "); er = g[8]
+		if (cars_r > 0 && ea > 0 && er > 0 && ns > 0) {
+			c = cars_r / 100 * b / er - cars_a / 100 * a / ea
+			if (c > 0)
+				printf "  the contacts of a right-hand side %.3f us (RK4 %.3f, default %.3f an evaluation); solves at that cost: at most %.2f\n",
+				    1e6 * c, 1e6 * cars_r / 100 * b / er, 1e6 * cars_a / 100 * a / ea, b / (rest + ns * c)
+		} } }' "$tmp/perf.txt" "$tmp/perf-rk4.txt"
 else
 	echo "profile: perf not available or not allowed here (skipped)"
 fi
