@@ -49,13 +49,17 @@ open_window(struct metrics_trainsim *m, double t_s)
 
 /*
  * After the decoupling time: the release's end, and each new contact,
- * which belongs with its force to the phase it began in.
+ * which belongs with its force to the phase it began in.  The release
+ * ends once the faces are SEPARATION farther apart than on the decoupling
+ * row (a coupler in tension at the release leaves them a millimetre or
+ * more apart at once, and its draft gears' rebound closes them again), or
+ * RELEASE_WINDOW after the decoupling time.
  */
 static void
 count_contacts(struct metrics_trainsim *m, double t_s, double gap_m,
     double force)
 {
-	if (m->in_release && (gap_m >= m->opt.separation_m ||
+	if (m->in_release && (gap_m >= m->release_gap_m + m->opt.separation_m ||
 	    t_s - m->decoupling_time_s >= m->opt.release_window_s))
 		m->in_release = 0;
 	if (gap_m > 0.0) {
@@ -123,13 +127,18 @@ metrics_trainsim_add(struct metrics_trainsim *m, const struct metrics_row *r)
 	track_process(m, r);
 	if (m->rows > 0) {
 		if (!m->prev_coupled && r->coupled && !m->has_coupling) {
+			/* the closing speed just before the faces touched: on
+			 * the last row with a gap (the first coupled row's rate
+			 * may already be the draft gears' rebound) */
+			double rate = m->prev_gap_m > 0.0 ? m->prev_gap_rate_mps : r->gap_rate_mps;
+
 			m->has_coupling = 1;
 			m->coupling_time_s = r->t_s;
 			m->dist_coupling_m = m->dist_m;
 			open_window(m, r->t_s);
-			if (!isnan(r->gap_rate_mps)) {
+			if (!isnan(rate)) {
 				m->has_contact_speed = 1;
-				m->contact_speed_kmh = -3.6 * r->gap_rate_mps;
+				m->contact_speed_kmh = -3.6 * rate;
 			}
 		}
 		if (m->prev_coupled && !r->coupled && !m->released) {
@@ -143,6 +152,7 @@ metrics_trainsim_add(struct metrics_trainsim *m, const struct metrics_row *r)
 	else if (m->released && r->gap_m > 0.0) {
 		m->has_decoupling = 1;
 		m->decoupling_time_s = r->t_s;
+		m->release_gap_m = r->gap_m;
 		m->in_release = 1;
 		open_window(m, r->t_s);
 		count_contacts(m, r->t_s, r->gap_m, force);
@@ -159,6 +169,8 @@ metrics_trainsim_add(struct metrics_trainsim *m, const struct metrics_row *r)
 	}
 	m->last_t_s = r->t_s;
 	m->prev_coupled = r->coupled;
+	m->prev_gap_m = r->gap_m;
+	m->prev_gap_rate_mps = r->gap_rate_mps;
 	m->rows++;
 }
 

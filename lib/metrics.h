@@ -100,6 +100,9 @@ struct metrics_trainsim {
 	int in_contact;
 	int contact_in_release;  /* the current contact began in the release */
 	int in_release;          /* after the decoupling time, the release lasts */
+	double release_gap_m;    /* the gap on the decoupling row (> 0), which the
+	                          * separation is counted from */
+	double prev_gap_m, prev_gap_rate_mps;   /* the previous row's */
 	int jerk_nonfinite;      /* the filter overflowed (huge a, tiny dt) */
 	long release_contacts;
 	double max_release_contact_force_N;

@@ -78,7 +78,8 @@ sine_stream() {
 	assert_line --index 0 "coupling_time_s,decoupling_time_s,max_end_coupler_force_N,max_acc_mps2,max_jerk_mps3,max_acc_10s_mps2,max_jerk_10s_mps3,impacts,max_impact_force_N,release_time_s,release_contacts,max_release_contact_force_N,contact_speed_kmh,max_end_coupler_force_10s_N,process_time_s,process_length_m"
 	# The first row with coupled = 1 is t = 50 s exactly.
 	[ "$(echo "$output" | csv_col coupling_time_s)" = 50 ]
-	# Closing at 0.02 m/s on that row: 0.072 km/h (1e-12).
+	# Closing at 0.02 m/s on the last row before the touch: 0.072 km/h
+	# (1e-12).
 	assert_close "$(echo "$output" | csv_col contact_speed_kmh)" 0.072 1e-12
 	# No decoupling: no decoupling time, no impacts (empty fields).
 	[ "$(echo "$output" | csv_col decoupling_time_s)" = "" ]
@@ -191,6 +192,60 @@ rebound_stream() {
 	[ "$(echo "$output" | csv_col impacts)" = 0 ]
 	[ "$(echo "$output" | csv_col max_impact_force_N)" = 0 ]
 	[ "$(echo "$output" | csv_col max_release_contact_force_N)" = 2000 ]
+}
+
+@test "metrics: the contact speed is the closing speed before the touch, not the rebound on the coupled row" {
+	# The coupling stream with the first coupled row's rate +0.005 m/s (the
+	# draft gears already pushing the faces apart): the contact speed is
+	# still the 0.02 m/s closing of the row before, 0.072 km/h (1e-12),
+	# not -0.018 km/h.
+	coupling_stream | awk -F, 'BEGIN { OFS = "," } $1 == "50" { $7 = 0.005 } { print }' \
+	    >"$BATS_TEST_TMPDIR/c.csv"
+	grep -q '^50,-0.001,-0.001,1,.*,0.005$' "$BATS_TEST_TMPDIR/c.csv"
+	run -0 "$BIN/metrics" "$BATS_TEST_TMPDIR/c.csv"
+	assert_close "$(echo "$output" | csv_col contact_speed_kmh)" 0.072 1e-12
+	# A stream that is in contact already on the row before the latch has
+	# no row before the touch: the coupled row's rate (0.005 m/s opening).
+	coupling_stream | awk -F, 'BEGIN { OFS = "," } NR == 50001 { $2 = -0.0001 } NR == 50002 { $7 = 0.005 } { print }' \
+	    >"$BATS_TEST_TMPDIR/c2.csv"
+	run -0 "$BIN/metrics" "$BATS_TEST_TMPDIR/c2.csv"
+	assert_close "$(echo "$output" | csv_col contact_speed_kmh)" -0.018 1e-12
+}
+
+# A decoupling under tension, 100 Hz, 0..20 s: released at 5 s with the
+# draft gears stretched, so the faces are 1.2 mm apart on the decoupling
+# row (5 s) already; they open to A m at 5.05 s, close linearly from
+# 5.1 s, touch from 5.2 s to 5.3 s (180 N), then open for good.
+tension_release_stream() {
+	awk -v a="$1" 'BEGIN { pi = atan2(0, -1)
+		print "t_s,gap_m,coupled,end_coupler_force_N,f1_acc_mps2"
+		for (i = 0; i <= 2000; i++) { t = i / 100; f = 0
+			if (i < 500) { gap = 0.0012; f = 1500 }
+			else if (i < 510) gap = 0.0012 + (a - 0.0012) * sin(pi * (i - 500) / 10)
+			else if (i < 520) gap = 0.0012 * (519 - i) / 9 + 0.00001
+			else if (i < 530) { gap = -0.00002; f = -180 }
+			else gap = 0.001 * (i - 529)
+			printf "%.17g,%.17g,%d,%.17g,0\n", t, gap, t < 5 ? 1 : 0, f } }'
+}
+
+@test "metrics: a release under tension: the separation counts from the gap at the decoupling time" {
+	# man metrics, "Contacts after a decoupling": the faces start 1.2 mm
+	# apart (the coupler was in tension); they open to 1.8 mm, 0.6 mm more,
+	# and close 0.2 s after the decoupling time: the draft gears' rebound,
+	# a release contact (180 N), not an impact.  Exact.
+	tension_release_stream 0.0018 >"$BATS_TEST_TMPDIR/t.csv"
+	run -0 "$BIN/metrics" "$BATS_TEST_TMPDIR/t.csv"
+	[ "$(echo "$output" | csv_col decoupling_time_s)" = 5 ]
+	[ "$(echo "$output" | csv_col release_contacts)" = 1 ]
+	[ "$(echo "$output" | csv_col max_release_contact_force_N)" = 180 ]
+	[ "$(echo "$output" | csv_col impacts)" = 0 ]
+	# Opened to 2.5 mm, 1.3 mm beyond the gap at the release: parted, so
+	# the same touch is an impact.
+	tension_release_stream 0.0025 >"$BATS_TEST_TMPDIR/t.csv"
+	run -0 "$BIN/metrics" "$BATS_TEST_TMPDIR/t.csv"
+	[ "$(echo "$output" | csv_col release_contacts)" = 0 ]
+	[ "$(echo "$output" | csv_col impacts)" = 1 ]
+	[ "$(echo "$output" | csv_col max_impact_force_N)" = 180 ]
 }
 
 @test "metrics: the draft gears' rebound of a real decoupling is a release contact" {
