@@ -9,6 +9,13 @@
 #include "sim.h"
 #include "traction.h"
 
+/* The stretch of track a run needs (sim_init): from STRETCH_REAR_M behind
+ * the train's rear at t = 0 to STRETCH_FRONT_M beyond where its front is
+ * at STRETCH_SPEED_FACTOR times the speed for the whole duration. */
+#define STRETCH_REAR_M 10.0
+#define STRETCH_FRONT_M 100.0
+#define STRETCH_SPEED_FACTOR 1.1
+
 static const struct sim_integrator sim_integrators[] = {
 	/* 2D: 2.6e-3 s stable, 2.7e-3 s diverges (linearised: 2.22e-3 s, the
 	 * creep relaxation).  Lumped: 2.83/70.7 rad/s, the stiff stop. */
@@ -115,31 +122,34 @@ sim_init(struct sim *s, const struct model_params *p, const struct consist *cons
 
 	/* The stretch the run covers: the rear of the train at t = 0 to where
 	 * the front can be at the end (10 % above the speed, plus 100 m). */
-	x_lo = cfg->start_m - len - 10.0;
-	x_hi = cfg->start_m + 1.1 * cfg->speed_mps * cfg->duration_s + 100.0;
+	x_lo = cfg->start_m - len - STRETCH_REAR_M;
+	x_hi = cfg->start_m + STRETCH_SPEED_FACTOR * cfg->speed_mps * cfg->duration_s +
+	    STRETCH_FRONT_M;
 	/* (the file's name first when it was read from one; the remedy last,
 	 * the limit rounded towards what fits) */
-	if (x_lo < track_start_m(track)) {
-		snprintf(err, errlen, "%s%strack starts at %s m; the train at t = 0 needs "
-		    "it from %.1f m (start %s m minus its length and 10 m): a start of "
-		    "at least %.1f m fits", track->name ? track->name : "",
-		    track->name ? ": " : "", numfmt_text(track_start_m(track)).s, x_lo,
-		    numfmt_text(cfg->start_m).s,
-		    ceil((cfg->start_m + track_start_m(track) - x_lo) * 10.0) / 10.0);
-		goto fail;
-	}
-	if (x_hi > track_end_m(track)) {
-		double fits = (track_end_m(track) - 100.0 - cfg->start_m) /
-		    (1.1 * cfg->speed_mps);
+	if (x_lo < track_start_m(track) || x_hi > track_end_m(track)) {
+		const char *name = track->name ? track->name : "", *sep = track->name ? ": " : "";
 
-		snprintf(err, errlen, "%s%strack ends at %s m; the run needs it up to %.1f m "
-		    "(start + 1.1*speed*duration + 100 m): track shorter than the run",
-		    track->name ? track->name : "", track->name ? ": " : "",
-		    numfmt_text(track_end_m(track)).s, x_hi);
-		if (fits > 0.0)
-			snprintf(err + strlen(err), errlen - strlen(err),
-			    "; at this start and speed a duration of at most %.1f s fits",
-			    floor(fits * 10.0) / 10.0);
+		if (x_lo < track_start_m(track))
+			snprintf(err, errlen, "%s%strack starts at %s m; the train at t = 0 "
+			    "needs it from %.1f m (start %s m minus its length and 10 m): a "
+			    "start of at least %.1f m fits", name, sep,
+			    numfmt_text(track_start_m(track)).s, x_lo,
+			    numfmt_text(cfg->start_m).s,
+			    ceil((cfg->start_m + track_start_m(track) - x_lo) * 10.0) / 10.0);
+		else {
+			/* the duration that x_hi's formula fits into the track */
+			double fits = (track_end_m(track) - STRETCH_FRONT_M - cfg->start_m) /
+			    (STRETCH_SPEED_FACTOR * cfg->speed_mps);
+
+			snprintf(err, errlen, "%s%strack ends at %s m; the run needs it up to "
+			    "%.1f m (start + 1.1*speed*duration + 100 m): track shorter than "
+			    "the run", name, sep, numfmt_text(track_end_m(track)).s, x_hi);
+			if (fits > 0.0)
+				snprintf(err + strlen(err), errlen - strlen(err),
+				    "; at this start and speed a duration of at most %.1f s fits",
+				    floor(fits * 10.0) / 10.0);
+		}
 		goto fail;
 	}
 	/* The lumped model has no wheelsets: no irregularity table to build. */
