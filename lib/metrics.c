@@ -129,7 +129,7 @@ metrics_trainsim_add(struct metrics_trainsim *m, const struct metrics_row *r)
 		if (!m->prev_coupled && r->coupled && !m->has_coupling) {
 			/* the closing speed just before the faces touched: on
 			 * the last row with a gap (the first coupled row's rate
-			 * may already be the draft gears' rebound) */
+			 * already carries up to a sample period of contact force) */
 			double rate = m->prev_gap_m > 0.0 ? m->prev_gap_rate_mps : r->gap_rate_mps;
 
 			m->has_coupling = 1;

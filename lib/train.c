@@ -1284,7 +1284,7 @@ settle_rhs(const struct train *tr, const double *y, double *dydt)
 }
 
 static int
-settle(struct train *tr, double *y, const double *acc, char *err, size_t errlen)
+settle(const struct train *tr, double *y, const double *acc, char *err, size_t errlen)
 {
 	static const double h[SETTLE_N] = { 1e-8, 1e-9, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8,
 	    1e-8, 1e-9, 1e-8, 1e-9, 1e-8, 1e-9, 1e-8, 1e-9, 1e-5, 1e-5, 1e-5, 1e-5, 1e-8 };
