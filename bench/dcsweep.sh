@@ -34,7 +34,7 @@ cat >"$tmp/bare.sh" <<BARE
 n=\$1 dur=\$2
 i=1
 while [ \$i -le \$n ]; do
-	"$BIN/d0calc" | "$BIN/gapref" --d0 - --shape tanh --process couple 2>/dev/null |
+	"$BIN/d0calc" </dev/null | "$BIN/gapref" --d0 - --shape tanh --process couple --quiet |
 	    "$BIN/trainsim" --rg -0.005 \$dur --seed \$i 2>/dev/null | "$BIN/metrics" 2>/dev/null | tail -n 1
 	i=\$((i + 1))
 done

@@ -9,7 +9,7 @@ BIN=${DYNCOUPLE_BIN:-$(cd "$(dirname "$0")/.." && pwd)/bin}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cat >"$tmp/pipe.sh" <<PIPE
-"$BIN/d0calc" | "$BIN/gapref" --shape tanh --process couple --d0 - 2>/dev/null |
+"$BIN/d0calc" </dev/null | "$BIN/gapref" --shape tanh --process couple --d0 - --quiet |
 	"$BIN/trainsim" --rg -0.005 | "$BIN/metrics" >/dev/null
 PIPE
 best=""

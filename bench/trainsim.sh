@@ -130,8 +130,8 @@ for run in default rk4 default:pinned; do
 	b=""
 	i=0
 	while [ "$i" -lt "$REPEAT" ]; do
-		timeit "$tmp/time" $pin sh -c "'$BIN/d0calc' | '$BIN/gapref' --d0 - \
-		    --shape tanh --process couple 2>/dev/null | '$BIN/trainsim' $opt | '$BIN/metrics' >/dev/null"
+		timeit "$tmp/time" $pin sh -c "'$BIN/d0calc' </dev/null | '$BIN/gapref' --d0 - \
+		    --shape tanh --process couple --quiet | '$BIN/trainsim' $opt | '$BIN/metrics' >/dev/null"
 		c=$(awk '{ print $1 + $2 }' "$tmp/time")
 		if [ -z "$b" ] || awk -v c="$c" -v b="$b" 'BEGIN { exit !(c < b) }'; then b=$c; fi
 		i=$((i + 1))
