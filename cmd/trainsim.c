@@ -612,6 +612,7 @@ data_file(const char *opt, const char *name, int say, char *path, size_t len)
 static void
 load_params(const struct args *a, struct model_params *p)
 {
+	struct model_params base;
 	char msg[1024], buf[256], path[4096];
 	const char *key, *val;
 	double v;
@@ -622,6 +623,7 @@ load_params(const struct args *a, struct model_params *p)
 		if (params_read(p, data_file("--vehicle", a->vehicle_files[i],
 		    a->print, path, sizeof(path)), msg, sizeof(msg)) < 0)
 			errx(1, "%s", msg);
+	base = *p;
 	for (i = 0; i < a->nsets; i++) {
 		if (opt_label("--set", a->sets[i], buf, sizeof(buf), &key, &val, msg,
 		    sizeof(msg)) < 0)
@@ -635,8 +637,12 @@ load_params(const struct args *a, struct model_params *p)
 			errx(2, "--set: %s", msg);
 		}
 	}
-	if (params_check(p, msg, sizeof(msg)) < 0)
+	/* Consistent without the --set values and not with them: theirs. */
+	if (params_check(p, msg, sizeof(msg)) < 0) {
+		if (a->nsets > 0 && params_check(&base, buf, sizeof(buf)) == 0)
+			errx(2, "--set: parameters: %s", msg);
 		errx(1, "parameters: %s", msg);
+	}
 	/* A step that does not divide the control and output periods is a
 	 * usage error, told before anything runs. */
 	if (sim_whole_steps(p->control_period_s, a->cfg.dt_s) == 0) {

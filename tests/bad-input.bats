@@ -473,6 +473,15 @@ mk() { printf "$2" >"$T/$1"; }
 	assert_line --index 0 "trainsim: --set: trailer.body_mass_kg: must be > 0: '-5.00'"
 	run -2 "$BIN/trainsim" --train coupled --set nosuch=1
 	assert_line --index 0 "trainsim: --set: unknown parameter: 'nosuch'"
+	# Each value valid, the set inconsistent: --set's fault, a usage error;
+	# the same inconsistency from a vehicle file is bad data (status 1).
+	run -2 "$BIN/trainsim" --train coupled --set irregularity.step_m=100
+	assert_line --index 0 "trainsim: --set: parameters: irregularity.step_m must be at most lambda_min_m/4"
+	mk veh.csv 'parameter,value\nirregularity.step_m,100\n'
+	run -1 "$BIN/trainsim" --train coupled --vehicle "$T/veh.csv"
+	assert_line --index 0 "trainsim: parameters: irregularity.step_m must be at most lambda_min_m/4"
+	run -1 "$BIN/trainsim" --train coupled --vehicle "$T/veh.csv" --set trailer.body_mass_kg=30000
+	assert_line --index 0 "trainsim: parameters: irregularity.step_m must be at most lambda_min_m/4"
 	run -2 "$BIN/trainsim" --train coupled --set mass
 	assert_line --index 0 "trainsim: --set: not key=value: 'mass'"
 	run -2 "$BIN/trainsim" --train coupled --set =1
