@@ -25,21 +25,12 @@
 
 #include "gapref.h"
 #include "jerk.h"
+#include "valuecheck.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
 
-static int failures;
-
-static void
-check(int ok, const char *what, double got, double want)
-{
-	if (!ok) {
-		failures++;
-		printf("FAIL %s: got %.17g, want %.17g\n", what, got, want);
-	}
-}
 
 /* Deterministic uniform numbers in [lo, hi) (xorshift64*). */
 static double

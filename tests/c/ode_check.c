@@ -35,6 +35,7 @@
 #include <string.h>
 
 #include "ode.h"
+#include "valuecheck.h"
 
 /* Order conditions: the tableaux are the paper's exact rationals rounded
  * to double, summed in double: within one unit in the last place of 1. */
@@ -46,16 +47,6 @@
  * the stage order 2, about 0.15 h^2 for ARK3, measured). */
 #define STIFF_TOL 2e-3
 
-static int failures;
-
-static void
-check(int ok, const char *what, double got, double want)
-{
-	if (!ok) {
-		failures++;
-		printf("FAIL %s: got %.17g, want %.17g\n", what, got, want);
-	}
-}
 
 /* ---- 1. the table ---- */
 
