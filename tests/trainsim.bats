@@ -241,10 +241,17 @@ coast_check() {	# model grade_permille [cars C]
 	# measured (the table) against linearised: rk4 2.65e-3 vs 2.22e-3 (the runs
 	# stay stable where the creep slope is lower), ark3 1.4e-2 vs 1.47e-2,
 	# ark4 1.9e-2 vs 1.96e-2 (doc/convergence.md)
-	for m in "RK4 0.00265" "ARK3 0.014" "ARK4 0.019"; do
-		set -- $m
-		lin=$(echo "$output" | awk -v m="$1" '$1 == m && $2 == "stability" { print $4 }')
-		awk -v t="$2" -v l="$lin" 'BEGIN { exit !(l > 0 && t >= 0.9 * l && t <= 1.2 * l) }'
+	# The table's 2D limits as lib/ode.c holds them (ode_check table:
+	# name, default steps, 2D limit, lumped limit), not copies of them.
+	lin_out=$output
+	run -0 "$TBIN/ode_check" table
+	[ "${#lines[@]}" -eq 3 ]
+	for row in "${lines[@]}"; do
+		set -- $row
+		m=$(echo "$1" | tr a-z A-Z)
+		lin=$(echo "$lin_out" | awk -v m="$m" '$1 == m && $2 == "stability" { print $4 }')
+		awk -v t="$4" -v l="$lin" 'BEGIN { exit !(l > 0 && t >= 0.9 * l && t <= 1.2 * l) }' ||
+			{ echo "$m: table $4 s, linearised $lin s"; return 1; }
 	done
 }
 
