@@ -73,6 +73,11 @@ static const char *const trainsim_columns[] = {
 	"release_contacts", "max_release_contact_force_N", "contact_speed_kmh",
 	"max_end_coupler_force_10s_N", "process_time_s", "process_length_m",
 	"max_comfort_jerk_mps3", "max_comfort_jerk_10s_mps3", "min_gap_m",
+	"event_time_s", "leader_brake_time_s", "follower_brake_time_s",
+	"unplanned_contact_time_s", "unplanned_contact_speed_kmh",
+	"max_end_coupler_force_event_N", "leader_stop_time_s",
+	"leader_stop_dist_m", "follower_stop_time_s", "follower_stop_dist_m",
+	"max_wheel_slide",
 };
 #define NGAPREF   ((int)(sizeof(gapref_columns) / sizeof(gapref_columns[0])))
 #define NTRAINSIM ((int)(sizeof(trainsim_columns) / sizeof(trainsim_columns[0])))
@@ -239,6 +244,11 @@ warn_at_end(struct csvin *in, const struct metrics_trainsim *m,
 			    "%g s of the last sample (t_s '%s'): it measures where "
 			    "the run stopped; see the _10s columns", csvin_name(in),
 			    at_end[i].col, at_end[i].t, METRICS_END_S, last_t);
+	if (m->has_unplanned_speed && m->unplanned_speed_kmh > METRICS_COUPLER_KMH)
+		warnx("%s: warning: an unplanned contact at t = %.6g s, %.6g s "
+		    "after the event, at %.3g km/h: above the coupler's %g km/h",
+		    csvin_name(in), m->unplanned_t_s, m->unplanned_t_s -
+		    m->event_t_s, m->unplanned_speed_kmh, METRICS_COUPLER_KMH);
 	if (metrics_trainsim_window_cut(m))
 		warnx("%s: warning: the run ends %.6g s after the %s time: the "
 		    "_10s columns cover less than 10 s", csvin_name(in),
@@ -246,26 +256,46 @@ warn_at_end(struct csvin *in, const struct metrics_trainsim *m,
 		    m->has_decoupling ? "decoupling" : "coupling");
 }
 
-/* A 0/1 flag of column COL, or -1 for an empty field (no value). */
+/* A whole number 0..MAX of column COL, or -1 for an empty field (no value). */
 static int
-flag_or_empty(struct csvin *in, int col)
+level_or_empty(struct csvin *in, int col, int max)
 {
 	double v;
 
 	if (csvin_field(in, col)[0] == '\0')
 		return -1;
 	number(in, col, &v);
-	if (v != 0.0 && v != 1.0) {
-		csvin_fail(in, col, "must be 0 or 1");
+	if (!(v >= 0.0 && v <= max && v == floor(v))) {
+		csvin_fail(in, col, max == 1 ? "must be 0 or 1" : "must be 0, 1 or 2");
 		die_in(in);
 	}
-	return v == 1.0;
+	return (int)v;
+}
+
+/* A 0/1 flag of column COL, or -1 for an empty field (no value). */
+static int
+flag_or_empty(struct csvin *in, int col)
+{
+	return level_or_empty(in, col, 1);
+}
+
+/* A number of column COL, or NAN for an empty field. */
+static double
+number_or_empty(struct csvin *in, int col)
+{
+	double v;
+
+	if (csvin_field(in, col)[0] == '\0')
+		return NAN;
+	number(in, col, &v);
+	return v;
 }
 
 /* The columns of a trainsim stream; -1 for an optional one it lacks. */
 struct trainsim_cols {
 	int t, gap, coupled, force, acc;        /* required */
 	int rate, leader_v, transition, t_end;  /* optional */
+	int follower_v, leader_brake, follower_brake, radio_loss, slide;
 };
 
 static void
@@ -281,6 +311,29 @@ find_trainsim_cols(struct csvin *in, struct trainsim_cols *c)
 	c->leader_v = csvin_column(in, "leader_v_mps"); /* process_length_m */
 	c->transition = csvin_column(in, "transition"); /* process_* */
 	c->t_end = csvin_column(in, "t_end_s");         /* a complete run */
+	/* the safety events' columns (metrics.h) */
+	c->follower_v = csvin_column(in, "follower_v_mps");
+	c->leader_brake = csvin_column(in, "leader_brake");
+	c->follower_brake = csvin_column(in, "follower_brake");
+	c->radio_loss = csvin_column(in, "radio_loss");
+	c->slide = csvin_column(in, "wheel_slide");
+}
+
+/* The safety events' optional columns of the current row into R. */
+static void
+read_event_cols(struct csvin *in, const struct trainsim_cols *c,
+    struct metrics_row *r)
+{
+	if (c->follower_v >= 0)
+		r->follower_v_mps = number_or_empty(in, c->follower_v);
+	if (c->leader_brake >= 0)
+		r->leader_brake = level_or_empty(in, c->leader_brake, 2);
+	if (c->follower_brake >= 0)
+		r->follower_brake = level_or_empty(in, c->follower_brake, 2);
+	if (c->radio_loss >= 0)
+		r->radio_loss = flag_or_empty(in, c->radio_loss);
+	if (c->slide >= 0)
+		r->wheel_slide = number_or_empty(in, c->slide);
 }
 
 /* Reads the current row into R (ROWS read before it). */
@@ -314,6 +367,29 @@ read_trainsim_row(struct csvin *in, const struct trainsim_cols *c,
 		}
 		r->t_end_s = t_end;
 	}
+	read_event_cols(in, c, r);
+}
+
+/* The safety events' columns (metrics.h), empty without an event. */
+static void
+write_event_cols(struct csvout *out, const struct metrics_trainsim *m)
+{
+	double t = 0, d = 0;
+	int has;
+
+	num_or_blank(out, m->has_event, m->event_t_s);
+	num_or_blank(out, m->has_leader_brake, m->leader_brake_t_s);
+	num_or_blank(out, m->has_follower_brake, m->follower_brake_t_s);
+	num_or_blank(out, m->has_unplanned, m->unplanned_t_s);
+	num_or_blank(out, m->has_unplanned_speed, m->unplanned_speed_kmh);
+	num_or_blank(out, m->has_event, m->max_force_event_N);
+	has = metrics_trainsim_stop(m, 1, &t, &d);
+	num_or_blank(out, has, t);
+	num_or_blank(out, has, d);
+	has = metrics_trainsim_stop(m, 0, &t, &d);
+	num_or_blank(out, has, t);
+	num_or_blank(out, has, d);
+	num_or_blank(out, m->has_slide, m->max_slide);
 }
 
 static void
@@ -342,6 +418,7 @@ write_trainsim_row(struct csvout *out, const struct metrics_trainsim *m)
 	write_or_die(out, csvout_num(out, m->max_comfort_jerk_mps3));
 	num_or_blank(out, m->has_window, m->max_comfort_jerk_10s_mps3);
 	num_or_blank(out, has_gap, gap_m);
+	write_event_cols(out, m);
 	write_or_die(out, csvout_end_row(out));
 }
 
@@ -351,7 +428,9 @@ run_trainsim(struct csvin *in, struct csvout *out, const struct labels *lb,
 {
 	struct metrics_trainsim m;
 	struct metrics_row row = { .gap_rate_mps = NAN, .leader_v_mps = NAN,
-	    .transition = -1, .t_end_s = NAN };
+	    .transition = -1, .t_end_s = NAN, .follower_v_mps = NAN,
+	    .leader_brake = -1, .follower_brake = -1, .radio_loss = -1,
+	    .wheel_slide = NAN };
 	struct trainsim_cols cols;
 	char last_t[64] = "", t_end[64] = "";
 	int r;

@@ -886,8 +886,13 @@ report_scenario(const struct dcsim *dc)
 		    "envelope for %.3f s (largest excess %.0f N): the reference asks "
 		    "for more than the train can do", o.saturated_s, o.max_excess_N);
 	report_safety(&dc->safety, &dc->comms);
-	if (o.process == COUPLING_COUPLE && !o.coupled)
-		warnx("warning: the trains did not couple within the run");
+	if (o.process == COUPLING_COUPLE && !o.coupled) {
+		if (dcsafety_abandoned(&dc->safety))
+			warnx("the coupling was abandoned by the brake event: "
+			    "the trains did not couple");
+		else
+			warnx("warning: the trains did not couple within the run");
+	}
 	if (o.process == COUPLING_DECOUPLE && !o.separated)
 		warnx("warning: the trains did not separate within the run");
 }

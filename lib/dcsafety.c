@@ -150,3 +150,40 @@ dcsafety_follower(struct dcsafety *s, const struct comms *c, double t_s,
 	}
 	return 0;
 }
+
+int
+dcsafety_has_event(const struct dcsafety *s)
+{
+	return s->active && (s->ev.have_leader_brake || s->ev.n_loss > 0);
+}
+
+void
+dcsafety_levels(const struct dcsafety *s, double t_s, int *leader, int *follower)
+{
+	*leader = *follower = BRAKES_NONE;
+	if (!s->active)
+		return;
+	if (s->ev.have_leader_brake && t_s >= s->ev.leader_brake_t_s)
+		*leader = (int)s->ev.leader_brake.level;
+	if (s->t_apply_s <= t_s + 1e-9)
+		*follower = (int)s->follower.level;
+}
+
+int
+dcsafety_lost_at(const struct dcsafety *s, double t_s)
+{
+	int i;
+
+	if (!s->active)
+		return 0;
+	for (i = 0; i < s->ev.n_loss; i++)
+		if (t_s >= s->ev.loss[i].t0_s && t_s < s->ev.loss[i].t1_s)
+			return 1;
+	return 0;
+}
+
+int
+dcsafety_abandoned(const struct dcsafety *s)
+{
+	return s->active && (s->leader_braking || !isnan(s->t_apply_s));
+}

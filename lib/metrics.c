@@ -137,6 +137,75 @@ track_min_gap(struct metrics_trainsim *m, const struct metrics_row *r)
 	}
 }
 
+/*
+ * Stop ST of a train at speed V_MPS on the row at T_S, from the first row
+ * with START on: the distance, and the stop's row.
+ */
+static void
+track_stop(struct metrics_stop *st, int start, double t_s, double v_mps)
+{
+	if (st->stopped || (!st->started && !start))
+		return;
+	if (!st->started) {
+		st->started = 1;
+		st->t0_s = t_s;
+	} else
+		st->dist_m += 0.5 * (st->prev_v_mps + v_mps) * (t_s - st->prev_t_s);
+	st->prev_t_s = t_s;
+	st->prev_v_mps = v_mps;
+	if (v_mps <= METRICS_STOP_MPS) {
+		st->stopped = 1;
+		st->t_s = t_s;
+	}
+}
+
+/* The safety events' instants, the unplanned contact, the force and the
+ * stops after the event, the wheel slide (metrics.h). */
+static void
+track_events(struct metrics_trainsim *m, const struct metrics_row *r,
+    double force)
+{
+	int apart = r->gap_m > 0.0 && !r->coupled;
+
+	if (!m->has_event && (r->leader_brake > 0 || r->radio_loss == 1)) {
+		m->has_event = 1;
+		m->event_t_s = r->t_s;
+	}
+	if (!m->has_leader_brake && r->leader_brake > 0) {
+		m->has_leader_brake = 1;
+		m->leader_brake_t_s = r->t_s;
+	}
+	if (!m->has_follower_brake && r->follower_brake > 0) {
+		m->has_follower_brake = 1;
+		m->follower_brake_t_s = r->t_s;
+	}
+	if (!isnan(r->wheel_slide) && (!m->has_slide || r->wheel_slide > m->max_slide)) {
+		m->has_slide = 1;
+		m->max_slide = r->wheel_slide;
+	}
+	if (!m->has_event)
+		return;
+	m->max_force_event_N = fmax(m->max_force_event_N, force);
+	if (apart)
+		m->apart_since_event = 1;
+	else if (m->apart_since_event && !m->has_unplanned) {
+		m->has_unplanned = 1;
+		m->unplanned_t_s = r->t_s;
+		if (!isnan(m->prev_gap_rate_mps)) {
+			m->has_unplanned_speed = 1;
+			m->unplanned_speed_kmh = -3.6 * m->prev_gap_rate_mps;
+		}
+	}
+	if (!isnan(r->leader_v_mps))
+		track_stop(&m->leader_stop, r->leader_brake > 0, r->t_s,
+		    r->leader_v_mps);
+	if (!isnan(r->follower_v_mps)) {
+		track_stop(&m->follower_stop_brake, r->leader_brake > 0, r->t_s,
+		    r->follower_v_mps);
+		track_stop(&m->follower_stop_event, 1, r->t_s, r->follower_v_mps);
+	}
+}
+
 void
 metrics_trainsim_add(struct metrics_trainsim *m, const struct metrics_row *r)
 {
@@ -180,6 +249,7 @@ metrics_trainsim_add(struct metrics_trainsim *m, const struct metrics_row *r)
 		count_contacts(m, r->t_s, r->gap_m, force);
 	}
 	track_min_gap(m, r);
+	track_events(m, r, force);
 	if (!isfinite(jerk) || !isfinite(comfort))
 		m->jerk_nonfinite = 1;
 	m->max_comfort_jerk_mps3 = fmax(m->max_comfort_jerk_mps3, comfort);
@@ -284,4 +354,18 @@ metrics_trainsim_cut_short(const struct metrics_trainsim *m)
 
 	return m->rows > 0 && !isnan(m->t_end_s) &&
 	    m->last_t_s + half < m->t_end_s;
+}
+
+int
+metrics_trainsim_stop(const struct metrics_trainsim *m, int leader,
+    double *time_s, double *dist_m)
+{
+	const struct metrics_stop *st = leader ? &m->leader_stop :
+	    m->has_leader_brake ? &m->follower_stop_brake : &m->follower_stop_event;
+
+	if (!st->stopped)
+		return 0;
+	*time_s = time_difference(st->t_s, st->t0_s);
+	*dist_m = st->dist_m;
+	return 1;
 }

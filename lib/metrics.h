@@ -64,6 +64,38 @@ void metrics_gapref_add(struct metrics_gapref *m, double rate_mps,
  * processes; the follower travels the gap's change less (d0 more while
  * coupling).
  */
+/*
+ * Safety events (the stream's leader_brake, follower_brake and radio_loss
+ * columns, which trainsim writes in a run with a brake or a radio loss;
+ * doc/controller.md section 17):
+ *   the event instant: the first row with leader_brake > 0 or
+ *   radio_loss = 1; the brake instants: each train's first row with its
+ *   brake > 0;
+ *   an unplanned contact: the first row at or after the event instant
+ *   where the faces touch (gap <= 0, or coupled = 1) after a row at or
+ *   after it where they were apart (gap > 0 and coupled = 0), whatever
+ *   the reference planned; its speed, as the contact speed's, the
+ *   closing speed -gap_rate on the last row apart, km/h (a pair already
+ *   latched or touching at the event has none until the faces part);
+ *   the largest |end coupler force| over the rows from the event on;
+ *   the stops: each train's from the leader's brake instant, or in a run
+ *   without a leader brake the follower's from the event instant (the
+ *   loss that sets its fallback off), to the first row with the train's speed (leader_v_mps,
+ *   follower_v_mps) at most METRICS_STOP_MPS, the time between and the
+ *   trapezoidal integral of the speed over the rows;
+ *   the largest wheel slide: the largest wheel_slide over the rows.
+ */
+#define METRICS_STOP_MPS        0.01  /* a train at most this fast has stopped */
+#define METRICS_COUPLER_KMH     5.0   /* the automatic coupler's impact speed */
+
+/* One train's stop after an event (above). */
+struct metrics_stop {
+	int started, stopped;
+	double t0_s, t_s;       /* the start's row, the stop's */
+	double dist_m;          /* travelled from the start's row */
+	double prev_t_s, prev_v_mps;
+};
+
 #define METRICS_SEPARATION_M      0.001 /* faces apart: the release is over */
 #define METRICS_RELEASE_WINDOW_S  0.5   /* the rebound lasts at most this */
 
@@ -88,6 +120,11 @@ struct metrics_row {
 	double leader_v_mps;     /* NAN when the stream has no such column */
 	int transition;          /* 0 or 1; -1 when the stream does not say */
 	double t_end_s;          /* NAN when the stream has no such column */
+	double follower_v_mps;   /* NAN when the stream has no such column */
+	int leader_brake;        /* 0, 1, 2; -1 when the stream has no such column */
+	int follower_brake;      /* the same */
+	int radio_loss;          /* 0 or 1; -1 when the stream has no such column */
+	double wheel_slide;      /* NAN when the stream has none (or lumped) */
 };
 
 struct metrics_trainsim {
@@ -134,6 +171,18 @@ struct metrics_trainsim {
 	double transition_start_s, reference_end_s;
 	double dist_transition_start_m, dist_reference_end_m;
 	double dist_coupling_m, dist_release_m;
+	/* Safety events (above). */
+	int has_event, has_leader_brake, has_follower_brake;
+	double event_t_s, leader_brake_t_s, follower_brake_t_s;
+	int apart_since_event;   /* a row apart at or after the event */
+	int has_unplanned, has_unplanned_speed;
+	double unplanned_t_s, unplanned_speed_kmh;
+	double max_force_event_N;
+	struct metrics_stop leader_stop;
+	struct metrics_stop follower_stop_brake;  /* from the leader's brake */
+	struct metrics_stop follower_stop_event;  /* from the event instant */
+	int has_slide;
+	double max_slide;
 };
 
 void metrics_trainsim_init(struct metrics_trainsim *m,
@@ -173,6 +222,14 @@ int metrics_trainsim_process(const struct metrics_trainsim *m,
 /* The smallest gap (above) in *GAP_M: returns 1, or 0 when it has none. */
 int metrics_trainsim_min_gap(const struct metrics_trainsim *m,
     double *gap_m);
+
+/*
+ * A train's stop after the event (above): 1 with its time and distance in
+ * *TIME_S and *DIST_M, 0 without one (no event, no start, not stopped).
+ * LEADER: 1 the leader, 0 the follower.
+ */
+int metrics_trainsim_stop(const struct metrics_trainsim *m, int leader,
+    double *time_s, double *dist_m);
 
 /*
  * 1 when the stream has a planned end and its last row falls short of

@@ -13,7 +13,10 @@
 enum column_when {
 	ALWAYS,
 	TWO_TRAINS,     /* two trains (--train coupled or dynamic) */
-	SCENARIO        /* --train dynamic, and the value is not NAN (none yet) */
+	SCENARIO,       /* --train dynamic, and the value is not NAN (none yet) */
+	EVENT           /* the column exists only in a run with a safety event
+	                 * (a leader brake, a radio loss: dcsafety_has_event);
+	                 * a NAN value is an empty field */
 };
 
 /* What a column's getter reads: the sample, and car or coupler I (0-based). */
@@ -155,6 +158,40 @@ col_t_end(const struct sample_at *at)
 	    last * at->s->cfg.dt_s;
 }
 
+/* The event columns (dcsafety.h): the brake levels demanded of each
+ * train, 0 none, 1 service, 2 emergency. */
+static double
+col_leader_brake(const struct sample_at *at)
+{
+	int l, f;
+
+	dcsafety_levels(&at->t->dc->safety, at->s->t_s, &l, &f);
+	return l;
+}
+
+static double
+col_follower_brake(const struct sample_at *at)
+{
+	int l, f;
+
+	dcsafety_levels(&at->t->dc->safety, at->s->t_s, &l, &f);
+	return f;
+}
+
+/* 1 when a leader message sent at t is lost (in a --radio-loss window). */
+static double
+col_radio_loss(const struct sample_at *at)
+{
+	return dcsafety_lost_at(&at->t->dc->safety, at->s->t_s);
+}
+
+/* The largest wheel slide of the row (2D; NAN, an empty field, lumped). */
+static double
+col_wheel_slide(const struct sample_at *at)
+{
+	return train_wheel_slide(at->tr, at->s->y);
+}
+
 static double
 col_car_x(const struct sample_at *at)
 {
@@ -221,6 +258,10 @@ static const struct column_group {
 		{ "gap_est_m", SCENARIO, col_gap_est },
 		{ "transition", SCENARIO, col_transition },
 		{ "t_end_s", ALWAYS, col_t_end },
+		{ "leader_brake", EVENT, col_leader_brake },
+		{ "follower_brake", EVENT, col_follower_brake },
+		{ "radio_loss", EVENT, col_radio_loss },
+		{ "wheel_slide", EVENT, col_wheel_slide },
 	} },
 	{ EVERY_CAR, "car", {
 		{ "x_m", ALWAYS, col_car_x },
@@ -255,9 +296,13 @@ in_set(enum column_set set, const struct train *tr, int i)
 	return 0;
 }
 
-/* Lays out the cells (when CELLS is not NULL) and returns their count. */
+/*
+ * Lays out the cells (when CELLS is not NULL) and returns their count;
+ * the EVENT columns only when EVENTS.
+ */
 static int
-lay_out(const struct train *tr, int full, struct simtable_cell *cells)
+lay_out(const struct train *tr, int full, int events,
+    struct simtable_cell *cells)
 {
 	const size_t ngroups = sizeof(columns) / sizeof(columns[0]);
 	const struct column_group *g;
@@ -271,9 +316,13 @@ lay_out(const struct train *tr, int full, struct simtable_cell *cells)
 			if (!in_set(g->set, tr, i))
 				continue;
 			for (c = g->cols; c < g->cols + NCOLS && c->name != NULL;
-			    c++, k++) {
-				if (cells == NULL)
+			    c++) {
+				if (c->when == EVENT && !events)
 					continue;
+				if (cells == NULL) {
+					k++;
+					continue;
+				}
 				cells[k].col = c;
 				cells[k].i = i;
 				if (g->prefix != NULL)
@@ -282,6 +331,7 @@ lay_out(const struct train *tr, int full, struct simtable_cell *cells)
 				else
 					snprintf(cells[k].name, sizeof(cells[k].name),
 					    "%s", c->name);
+				k++;
 			}
 		}
 	}
@@ -298,7 +348,8 @@ simtable_start(struct simtable *w, struct csvout *out, const struct train *tr,
 	w->out = out;
 	w->dc = dc;
 	jerk_init(&w->jerk, JERK_CUTOFF_HZ);
-	w->ncells = lay_out(tr, full, NULL);
+	w->events = dc != NULL && dcsafety_has_event(&dc->safety);
+	w->ncells = lay_out(tr, full, w->events, NULL);
 	w->cells = calloc((size_t)w->ncells, sizeof(*w->cells));
 	names = calloc((size_t)w->ncells, sizeof(*names));
 	if (w->cells == NULL || names == NULL) {
@@ -306,7 +357,7 @@ simtable_start(struct simtable *w, struct csvout *out, const struct train *tr,
 		snprintf(out->err, sizeof(out->err), "out of memory");
 		return -1;
 	}
-	lay_out(tr, full, w->cells);
+	lay_out(tr, full, w->events, w->cells);
 	for (k = 0; k < w->ncells; k++)
 		names[k] = w->cells[k].name;
 	rc = csvout_header(out, names, w->ncells);
@@ -330,11 +381,12 @@ write_cell(struct simtable *w, const struct simtable_cell *c, struct sample_at *
 			return csvout_blank(w->out);
 		break;
 	case ALWAYS:
+	case EVENT:
 		break;
 	}
 	at->i = c->i;
 	v = c->col->get(at);
-	if (c->col->when == SCENARIO && isnan(v))
+	if ((c->col->when == SCENARIO || c->col->when == EVENT) && isnan(v))
 		return csvout_blank(w->out);
 	return csvout_num(w->out, v);
 }

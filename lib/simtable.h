@@ -6,7 +6,13 @@
  * rule for when it has a value (always, with two trains, with the
  * dynamic-coupling scenario); a field without one is written empty.
  * With FULL, the per-car and per-coupler columns follow (carN_x_m, ...,
- * couplerN_force_N, ..., carN_tb_N of each motor car).
+ * couplerN_force_N, ..., carN_tb_N of each motor car).  A run with a
+ * safety event (a leader brake, a radio loss: dcsafety_has_event) has
+ * four more after t_end_s: leader_brake and follower_brake (the brake
+ * level demanded, 0 none, 1 service, 2 emergency), radio_loss (1 when a
+ * message sent then is lost), wheel_slide (train_wheel_slide; empty in
+ * the lumped model); a run without one has none of them, so its output
+ * is as it was.
  *
  * f1_jerk_mps3 goes through lib/jerk.c's filter, the one metrics uses,
  * so the column and metrics' maxima agree; the filter's state is the
@@ -31,6 +37,7 @@ struct simtable {
 	struct jerk_filter jerk;        /* f1's jerk, as metrics computes it */
 	struct simtable_cell *cells;    /* the columns' instances, in order */
 	int ncells;
+	int events;                     /* the event columns are written */
 };
 
 /*

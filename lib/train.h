@@ -290,6 +290,13 @@ double train_car_tb(const struct train *tr, const double *y, int car);
 double train_applied_tb(const struct train *tr, const double *y, int k);
 /* Normal force of wheelset W (2D; 0 in lumped mode). */
 double train_wheelset_normal(const struct train *tr, const double *y, int w);
+/*
+ * The largest slide of the wheelsets, (v - omega*r)/max(v, 0.5 m/s) with v
+ * the wheelset's speed, the creep law's creepage with its sign turned
+ * (positive: the wheel turns slower than it rolls, as when braking; 1: a
+ * locked wheel); NAN in the lumped model (no wheels).
+ */
+double train_wheel_slide(const struct train *tr, const double *y);
 
 /*
  * Plausibility of a state after a step: finite, bounded displacements,

@@ -20,6 +20,8 @@ states_finite(const double *y, size_t n)
 #define CHECK_Z_M 0.05
 #define CHECK_TH_RAD 0.05
 #define CHECK_CREEPAGE 0.5
+/* train_check's bound on a car's speed, m/s (540 km/h) */
+#define CHECK_V_MPS 150.0
 
 /*
  * The 2D bodies' checks of train_check at once, as vector loops (every
@@ -118,16 +120,21 @@ train_check(const struct train *tr, const double *y, char *err, size_t errlen)
 			    "or the state diverged)", what);
 		}
 	}
-	/* A braked train at rest may rock back within the brake's smooth
-	 * sign band (brakes.h): a running train never goes backwards. */
-	vlo = tr->brakes_on ? -tr->bp.v_band_mps : 0.0;
+	/* A running train never goes backwards.  A braked one can: struck
+	 * at rest, or dragged by a coupler as the two trains stop (the brake
+	 * holds through its smooth sign, brakes.h, so a push moves a car at
+	 * rest), at up to the impact's closing speed, itself below the
+	 * forward bound.  With the brakes the bound is the forward one
+	 * mirrored: it catches a diverged state, not the physics. */
+	vlo = tr->brakes_on ? -CHECK_V_MPS : 0.0;
 	for (i = 0; i < n; i++) {
 		double x = car_x(tr, y, i), v = car_v(tr, y, i);
 
 		CHECK(x - tr->half_len[i] >= xlo && x + tr->half_len[i] <= xhi,
 		    "car %d: x_m = %.6g: off the track [%.6g, %.6g]", i + 1, x, xlo, xhi);
-		CHECK(v > vlo && v < 150.0, "car %d: v_mps = %.6g: out of range (%.6g, 150)",
-		    i + 1, v, vlo);
+		CHECK(v > vlo && v < CHECK_V_MPS, "car %d: v_mps = %.6g: out of range "
+		    "(%.6g, %.6g)",
+		    i + 1, v, vlo, CHECK_V_MPS);
 	}
 	for (i = 0; i + 1 < n; i++) {
 		double e = coupler_deflection(tr, y, i);
@@ -182,4 +189,19 @@ bodies_check(const struct train *tr, const double *y, char *err, size_t errlen)
 		}
 	}
 	return 0;
+}
+
+double
+train_wheel_slide(const struct train *tr, const double *y)
+{
+	const double *om = y + tr->o_om, *vw = y + tr->o_v + tr->o_wx;
+	double worst = -HUGE_VAL;
+	size_t w;
+
+	if (tr->model != TRAIN_MODEL_2D)
+		return NAN;
+	for (w = 0; w < 4 * (size_t)tr->n; w++)
+		worst = fmax(worst, (vw[w] - om[w] * tr->r[w]) /
+		    fmax(vw[w], TRAIN_VMIN_MPS));
+	return worst;
 }

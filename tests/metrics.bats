@@ -75,7 +75,7 @@ sine_stream() {
 @test "metrics: a coupling run: coupling time, forces, acceleration and jerk" {
 	coupling_stream >"$BATS_TEST_TMPDIR/c.csv"
 	run -0 "$BIN/metrics" "$BATS_TEST_TMPDIR/c.csv"
-	assert_line --index 0 "coupling_time_s,decoupling_time_s,max_end_coupler_force_N,max_acc_mps2,max_jerk_mps3,max_acc_10s_mps2,max_jerk_10s_mps3,impacts,max_impact_force_N,release_time_s,release_contacts,max_release_contact_force_N,contact_speed_kmh,max_end_coupler_force_10s_N,process_time_s,process_length_m,max_comfort_jerk_mps3,max_comfort_jerk_10s_mps3,min_gap_m"
+	assert_line --index 0 "coupling_time_s,decoupling_time_s,max_end_coupler_force_N,max_acc_mps2,max_jerk_mps3,max_acc_10s_mps2,max_jerk_10s_mps3,impacts,max_impact_force_N,release_time_s,release_contacts,max_release_contact_force_N,contact_speed_kmh,max_end_coupler_force_10s_N,process_time_s,process_length_m,max_comfort_jerk_mps3,max_comfort_jerk_10s_mps3,min_gap_m,event_time_s,leader_brake_time_s,follower_brake_time_s,unplanned_contact_time_s,unplanned_contact_speed_kmh,max_end_coupler_force_event_N,leader_stop_time_s,leader_stop_dist_m,follower_stop_time_s,follower_stop_dist_m,max_wheel_slide"
 	# The first row with coupled = 1 is t = 50 s exactly.
 	[ "$(echo "$output" | csv_col coupling_time_s)" = 50 ]
 	# Closing at 0.02 m/s on the last row before the touch: 0.072 km/h
@@ -296,8 +296,9 @@ tension_release_stream() {
 	# has settled on its slope, 0.3 m/s^3 (decay exp(-zeta w t) = e^-44;
 	# tolerance 1e-9).
 	# The comfort jerk (field 17) has a value, its 10 s maximum none, and
-	# the smallest gap before any coupling is 1 m.
-	[ "$(echo "$output" | sed -n 2p | cut -d, -f1-4,6-16,18-)" = ",,0,0.2,,,,,,,,,,,,,1" ]
+	# the smallest gap before any coupling is 1 m; the 11 columns of the
+	# safety events are empty (no leader_brake or radio_loss column).
+	[ "$(echo "$output" | sed -n 2p | cut -d, -f1-4,6-16,18-)" = ",,0,0.2,,,,,,,,,,,,,1,,,,,,,,,,," ]
 	assert_close "$(echo "$output" | csv_col max_jerk_mps3)" 0.3 1e-9
 }
 
@@ -725,4 +726,91 @@ comfort_stream() {
 	sed '3s/0\.025$/0.03/' "$BATS_TEST_TMPDIR/h.csv" >"$BATS_TEST_TMPDIR/h3.csv"
 	run -1 "$BIN/metrics" "$BATS_TEST_TMPDIR/h3.csv"
 	assert_output "metrics: $BATS_TEST_TMPDIR/h3.csv:3: t_end_s: differs from the rows above: '0.03'"
+}
+
+# A brake event, 50 rows a second, 0..16 s (every kink on a row, so the
+# trapezoids are exact): the leader at 10 m/s brakes in emergency at 2 s
+# at 1 m/s^2 (v = 10 - (t - 2), at rest from 12 s: 50 m in 10 s); the
+# follower at 11 m/s brakes at 2.5 s (11 - (t - 2.5), at rest from
+# 13.5 s: 5.5 + 60.5 = 66 m in 11.5 s from the leader's brake).  The gap,
+# 5 m, closes at 2 m/s from 2 s and touches at 4.5 s (coupled from
+# then): a contact at 7.2 km/h after the event.  The end coupler force:
+# a 500 kN spike at 1 s, before the event; 200 kN at 5 s.  The wheel
+# slide: 0.001, 0.004 at 3 s.
+brake_stream() {
+	awk 'BEGIN { print "t_s,gap_m,coupled,end_coupler_force_N,f1_acc_mps2,gap_rate_mps,leader_v_mps,follower_v_mps,leader_brake,follower_brake,radio_loss,wheel_slide"
+		for (i = 0; i <= 800; i++) { t = i / 50
+			vl = t < 2 ? 10 : (t < 12 ? 10 - (t - 2) : 0)
+			vf = t < 2.5 ? 11 : (t < 13.5 ? 11 - (t - 2.5) : 0)
+			c = i >= 225; gap = t < 2 ? 5 : (c ? -0.001 : 5 - 2 * (t - 2))
+			rate = t < 2 ? 0 : (c ? 0 : -2)
+			f = i == 50 ? 5e5 : (i == 250 ? -2e5 : (c ? 1e4 : 0))
+			printf "%.17g,%.17g,%d,%.17g,0,%.17g,%.17g,%.17g,%d,%d,0,%.17g\n", t, gap, c, f, rate, vl, vf,
+			    (t >= 2 ? 2 : 0), (t >= 2.5 ? 2 : 0), (i == 150 ? 0.004 : 0.001) } }'
+}
+
+@test "metrics: a brake event: its instants, the unplanned contact and its warning, the force after it, each train's stop (closed form)" {
+	brake_stream >"$BATS_TEST_TMPDIR/b.csv"
+	run -0 --separate-stderr "$BIN/metrics" "$BATS_TEST_TMPDIR/b.csv"
+	row=$output
+	c() { echo "$row" | csv_col "$1"; }
+	[ "$(c event_time_s)" = 2 ]
+	[ "$(c leader_brake_time_s)" = 2 ]
+	[ "$(c follower_brake_time_s)" = 2.5 ]
+	# The touch at 4.5 s, its speed on the last row apart: 3.6 * 2 m/s.
+	[ "$(c unplanned_contact_time_s)" = 4.5 ]
+	assert_close "$(c unplanned_contact_speed_kmh)" 7.2 1e-12
+	assert_close "$(c contact_speed_kmh)" 7.2 1e-12
+	[[ "$stderr" == *"warning: an unplanned contact at t = 4.5 s, 2.5 s after the event, at 7.2 km/h: above the coupler's 5 km/h"* ]]
+	# The force: the run's 500 kN spike came before the event.
+	[ "$(c max_end_coupler_force_N)" = 500000 ]
+	[ "$(c max_end_coupler_force_event_N)" = 200000 ]
+	# The stops: trapezoids of piecewise-linear speeds (1e-9 relative).
+	[ "$(c leader_stop_time_s)" = 10 ]
+	assert_close "$(c leader_stop_dist_m)" 50 1e-9
+	[ "$(c follower_stop_time_s)" = 11.5 ]
+	assert_close "$(c follower_stop_dist_m)" 66 1e-9
+	[ "$(c max_wheel_slide)" = 0.004 ]
+	# Slower than the coupler's 5 km/h: no warning.
+	sed 's/,-2,\([^,]*,[^,]*,2,\)/,-1,\1/' "$BATS_TEST_TMPDIR/b.csv" >"$BATS_TEST_TMPDIR/s.csv"
+	run -0 --separate-stderr "$BIN/metrics" "$BATS_TEST_TMPDIR/s.csv"
+	assert_close "$(echo "$output" | csv_col unplanned_contact_speed_kmh)" 3.6 1e-12
+	[[ "$stderr" != *unplanned* ]]
+}
+
+@test "metrics: a radio loss: the event at its start, the follower's stop from it; a pair latched before the event has no unplanned contact" {
+	# Latched from 1 s (a planned coupling), messages lost in [3, 4), the
+	# follower's fallback brake at 3.6 s from 5 m/s at 1 m/s^2: at rest
+	# from 8.6 s, 5 * 0.6 + 12.5 = 15.5 m in 5.6 s from the loss's start;
+	# the leader never brakes (no stop); the lumped model's empty
+	# wheel_slide.
+	awk 'BEGIN { print "t_s,gap_m,coupled,end_coupler_force_N,f1_acc_mps2,gap_rate_mps,leader_v_mps,follower_v_mps,leader_brake,follower_brake,radio_loss,wheel_slide"
+		for (i = 0; i <= 500; i++) { t = i / 50; c = t >= 1
+			vf = t < 3.6 ? 5 : (t < 8.6 ? 5 - (t - 3.6) : 0)
+			printf "%.17g,%.17g,%d,%d,0,0,5,%.17g,0,%d,%d,\n", t, (c ? -0.001 : 1 - t), c, (c ? 3000 : 0), vf,
+			    (t >= 3.6 ? 2 : 0), (t >= 3 && t < 4) } }' >"$BATS_TEST_TMPDIR/l.csv"
+	run -0 --separate-stderr "$BIN/metrics" "$BATS_TEST_TMPDIR/l.csv"
+	row=$output
+	c() { echo "$row" | csv_col "$1"; }
+	[ "$(c event_time_s)" = 3 ]
+	[ "$(c leader_brake_time_s)" = "" ]
+	[ "$(c follower_brake_time_s)" = 3.6 ]
+	[ "$(c coupling_time_s)" = 1 ]
+	[ "$(c unplanned_contact_time_s)" = "" ]
+	[ "$(c unplanned_contact_speed_kmh)" = "" ]
+	[ "$(c max_end_coupler_force_event_N)" = 3000 ]
+	[ "$(c leader_stop_time_s)" = "" ]
+	[ "$(c follower_stop_time_s)" = 5.6 ]
+	assert_close "$(c follower_stop_dist_m)" 15.5 1e-9
+	[ "$(c max_wheel_slide)" = "" ]
+	[[ "$stderr" != *unplanned* ]]
+}
+
+@test "metrics: a bad brake level or loss flag exits 1 naming file, line and column" {
+	brake_stream | sed '3s/,0,0,0,0\.001$/,0,7,0,0.001/' >"$BATS_TEST_TMPDIR/b.csv"
+	run -1 "$BIN/metrics" "$BATS_TEST_TMPDIR/b.csv"
+	assert_output "metrics: $BATS_TEST_TMPDIR/b.csv:3: follower_brake: must be 0, 1 or 2: '7'"
+	brake_stream | sed '3s/,0,0\.001$/,0.5,0.001/' >"$BATS_TEST_TMPDIR/r.csv"
+	run -1 "$BIN/metrics" "$BATS_TEST_TMPDIR/r.csv"
+	assert_output "metrics: $BATS_TEST_TMPDIR/r.csv:3: radio_loss: must be 0 or 1: '0.5'"
 }

@@ -133,3 +133,143 @@ at() {
 		assert_close "$(at 15 leader_tb_N "$out")" -272579 0 100
 	done
 }
+
+# m NAME: column NAME of the metrics row in $row.
+m() { echo "$row" | csv_col "$1"; }
+
+@test "safety: metrics of a leader emergency brake: each train's stop against the closed form with the build-up lag, both models" {
+	for mo in lumped 2d; do
+		out="$BATS_TEST_TMPDIR/$mo.csv"
+		run -0 --separate-stderr "$TS" --model "$mo" --duration 40 --leader-brake 5 "$REF"
+		echo "$output" > "$out"
+		run -0 --separate-stderr "$BIN/metrics" "$out"
+		row=$output
+		echo "$mo: $row"
+		[ "$(m event_time_s)" = 5 ]
+		[ "$(m leader_brake_time_s)" = 5 ]
+		[ "$(m follower_brake_time_s)" = 5.44 ]
+		[ "$(m unplanned_contact_time_s)" = "" ]
+		[ "$(m max_end_coupler_force_event_N)" = 0 ]
+		# The stop from v0 = 22.22 m/s with the deceleration a built up by
+		# the first-order lag tau = 0.6 s, a*(1 - exp(-t/tau)):
+		#   distance v0^2/(2a) + v0*tau - a*tau^2/2,
+		#   time v0/a + tau + (v_band/a)*ln(1/(2 sinh(v_s/v_band)))
+		# (the smooth sign's tail down to metrics' v_s = 0.01 m/s), with
+		# a = 1.211 m/s^2, the emergency rate plus the running resistance
+		# (the leader's deceleration test above): 217.01 m and 18.99 s
+		# (measured 216.75 m, 19.00 s lumped; 216.77 m, 18.97 s 2D).
+		# Tolerances 0.5 m (the resistance grows with speed: Davis's
+		# b*v and aero terms) and 0.05 s (five 10 ms rows).
+		assert_close "$(m leader_stop_dist_m)" 217.01 0 0.5
+		assert_close "$(m leader_stop_time_s)" 18.99 0 0.05
+		# The follower brakes 0.44 s later from about the same speed: it
+		# stops about that much later, v0 * 0.44 = 9.78 m farther
+		# (measured 9.48, 9.53 m: the controller is not at full traction
+		# meanwhile; tolerance 0.5 m), and the gap it loses is the gap at
+		# the brake less the smallest gap (within 1 cm: the first cars'
+		# distances against the joint's gap, the couplers' deflections).
+		assert_close "$(echo "$(m follower_stop_time_s) - $(m leader_stop_time_s)" | bc -l)" 0.44 0 0.02
+		lost=$(echo "$(m follower_stop_dist_m) - $(m leader_stop_dist_m)" | bc -l)
+		assert_close "$lost" 9.78 0 0.5
+		assert_close "$lost" "$(echo "$(at 5 gap_m "$out") - $(m min_gap_m)" | bc -l)" 0 0.01
+	done
+}
+
+@test "safety: the event columns only in a run with an event: the brake levels, the loss window, the wheel slide (2D; empty lumped)" {
+	run -0 --separate-stderr "$TS" --model lumped --duration 10 "$REF"
+	[[ "$(echo "$output" | head -1)" != *brake* ]]
+	for mo in lumped 2d; do
+		out="$BATS_TEST_TMPDIR/$mo.csv"
+		run -0 --separate-stderr "$TS" --model "$mo" --duration 12 --leader-brake 5 \
+		    --radio-loss 2:2.1 "$REF"
+		echo "$output" > "$out"
+		[ "$(head -1 "$out" | cut -d, -f17-)" = "t_end_s,leader_brake,follower_brake,radio_loss,wheel_slide" ]
+		[ "$(at 4.99 leader_brake "$out")" = 0 ]
+		[ "$(at 5 leader_brake "$out")" = 2 ]
+		# The follower's brake is due 0.44 s after the leader's (the
+		# message at 5.04 s, the 0.4 s reaction time).
+		[ "$(at 5.43 follower_brake "$out")" = 0 ]
+		[ "$(at 5.44 follower_brake "$out")" = 2 ]
+		[ "$(at 1.99 radio_loss "$out")" = 0 ]
+		[ "$(at 2 radio_loss "$out")" = 1 ]
+		[ "$(at 2.09 radio_loss "$out")" = 1 ]
+		[ "$(at 2.1 radio_loss "$out")" = 0 ]
+		run -0 --separate-stderr "$BIN/metrics" "$out"
+		row=$output
+		# A 0.1 s loss, shorter than the timeout: an event (from 2 s on a
+		# contact would be unplanned), no fallback.
+		[ "$(m event_time_s)" = 2 ]
+		[ "$(m follower_brake_time_s)" = 5.44 ]
+		slide=$(m max_wheel_slide)
+		echo "$mo: largest wheel slide '$slide'"
+		if [ "$mo" = lumped ]; then
+			[ "$slide" = "" ]
+		else
+			# The emergency rate asks for adhesion 1.2/9.81 = 0.12 of
+			# the Polach contact's 0.55 (mu0): a slide of 0.0012
+			# (measured), within the rolling contact's creep.
+			assert_close "$slide" 0.0012 0 0.001
+		fi
+	done
+}
+
+@test "safety: a leader struck at rest after its emergency brake rolls back and the run goes on (the exponential coupling braked at 50 s, 2D); metrics warns of the 6.76 km/h contact" {
+	"$BIN/gapref" --shape exp --process couple > "$BATS_TEST_TMPDIR/exp.csv" 2>/dev/null
+	out="$BATS_TEST_TMPDIR/s.csv"
+	# Exit 0: the latched pair's follower drags the stopped leader back
+	# (its car 1 to -0.065 m/s at 69.72 s, measured), beyond the brake's
+	# 0.05 m/s band; the velocity check stopped the run at 69.67 s when it
+	# took that band for a bound.
+	run -0 --separate-stderr "$TS" --duration 110 --leader-brake 50 "$BATS_TEST_TMPDIR/exp.csv"
+	echo "$output" > "$out"
+	[ "$(tail -1 "$out" | cut -d, -f1)" = 110 ]
+	min=$(awk -F, -v c="$(col leader_v_mps "$out")" 'NR > 1 && $c < m { m = $c } END { print m }' "$out")
+	echo "leader's smallest speed $min m/s"
+	[ "$(echo "$min < -0.05 && $min > -0.1" | bc -l)" -eq 1 ]
+	[[ "$stderr" != *"did not couple"* ]]
+	run -0 --separate-stderr "$BIN/metrics" "$out"
+	row=$output
+	# The follower meets the leader at the approach's closing speed plus
+	# the brake lag's share (doc/safety.md): 6.76 km/h, measured; over
+	# the coupler's 5 km/h, a warning naming the time and the speed.
+	[ "$(m unplanned_contact_time_s)" = 62.88 ]
+	assert_close "$(m unplanned_contact_speed_kmh)" 6.76 0 0.01
+	[[ "$stderr" == *"warning: an unplanned contact at t = 62.88 s, 12.88 s after the event, at 6.76 km/h: above the coupler's 5 km/h"* ]]
+}
+
+@test "safety: a coupling given up by a brake says so, no 'did not couple' warning; without an event the warning stays" {
+	run -0 --separate-stderr "$TS" --model lumped --duration 20 --leader-brake 5 "$REF"
+	[[ "$stderr" == *"trainsim: the coupling was abandoned by the brake event: the trains did not couple"* ]]
+	[[ "$stderr" != *"warning: the trains did not couple"* ]]
+	run -0 --separate-stderr "$TS" --model lumped --duration 20 --radio-loss 5:8 "$REF"
+	[[ "$stderr" == *"the coupling was abandoned by the brake event"* ]]
+	# A loss shorter than the timeout brakes nothing: the approach goes
+	# on, and a run too short to couple is warned about as before.
+	run -0 --separate-stderr "$TS" --model lumped --duration 20 --radio-loss 5:5.1 "$REF"
+	[[ "$stderr" == *"warning: the trains did not couple within the run"* ]]
+	run -0 --separate-stderr "$TS" --model lumped --duration 20 "$REF"
+	[[ "$stderr" == *"warning: the trains did not couple within the run"* ]]
+}
+
+@test "safety: a pair stopped latched keeps the coupler force locked in at the stop; it bleeds off through the brake's smooth sign, twice as fast at twice the band" {
+	"$BIN/gapref" --shape exp --process couple > "$BATS_TEST_TMPDIR/exp.csv" 2>/dev/null
+	for vb in 0.05 0.1; do
+		"$TS" --model lumped --duration 110 --leader-brake 50 --set brakes.v_band_mps=$vb \
+		    --quiet "$BATS_TEST_TMPDIR/exp.csv" > "$BATS_TEST_TMPDIR/$vb.csv" 2>/dev/null
+	done
+	f() { at "$1" end_coupler_force_N "$BATS_TEST_TMPDIR/$2.csv"; }
+	# At rest from about 70 s with 91 kN in the end coupler (measured);
+	# 12.4 kN at 95 s.
+	assert_close "$(f 70 0.05)" 91000 0.05
+	assert_close "$(f 95 0.05)" 12400 0.05
+	# Below the band the brake acts as a damper f*v/v_band to the rail,
+	# so the cars creep at a speed proportional to v_band and the force
+	# decays with a time constant proportional to 1/v_band: from 17 kN
+	# (the draft gear's stiffness depends on the force), 10 s at v_band
+	# 0.05 m/s (90-100 s) against 80-90 s at 0.1: 15.1 s and 7.5 s
+	# (measured), their ratio 2 within 5 %.
+	tau05=$(echo "10 / l($(f 90 0.05) / $(f 100 0.05))" | bc -l)
+	tau10=$(echo "10 / l($(f 80 0.1) / $(f 90 0.1))" | bc -l)
+	echo "tau $tau05 s at 0.05 m/s, $tau10 s at 0.1 m/s"
+	assert_close "$(echo "$tau05 / $tau10" | bc -l)" 2 0.05
+}
