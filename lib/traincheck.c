@@ -184,6 +184,12 @@ bodies_check(const struct train *tr, const double *y, char *err, size_t errlen)
 
 			CHECK(fabs(y[tr->o_wz + w]) < lim_z, "car %d: wheelset %d z_m = %.6g: "
 			    "beyond 0.05 m (diverged)", i + 1, k + 1, y[tr->o_wz + w]);
+			/* a braked wheel sliding: physics, but past what the
+			 * model holds (train_wheel_slide, train.h) */
+			CHECK(!tr->brakes_on || s > -CHECK_CREEPAGE, "car %d: wheelset %d "
+			    "creepage = %.6g: the wheel slides under the brake beyond 0.5 "
+			    "(the adhesion is below the brake's demand; the model has no "
+			    "wheel-slide protection and no locked wheel)", i + 1, k + 1, s);
 			CHECK(fabs(s) < CHECK_CREEPAGE, "car %d: wheelset %d creepage = %.6g: beyond "
 			    "0.5 (diverged)", i + 1, k + 1, s);
 		}

@@ -273,3 +273,21 @@ m() { echo "$row" | csv_col "$1"; }
 	echo "tau $tau05 s at 0.05 m/s, $tau10 s at 0.1 m/s"
 	assert_close "$(echo "$tau05 / $tau10" | bc -l)" 2 0.05
 }
+
+@test "safety: wheel slide under an emergency brake (2D): larger on a slippery rail; a slide past 0.5 stops the run naming the brake, not a divergence" {
+	# The Polach contact's friction at rest mu0 (default 0.55) lowered
+	# to 0.15 and 0.12, the emergency rate needing 1.2/9.81 = 0.122: a
+	# slide of 0.0119 (measured), ten times the default's 0.0012
+	# (tolerance 0.002); at 0.12 a wheel of car 6 slides past 0.5 at
+	# 7.28 s (measured).  The model's brake torque follows the wheelset's
+	# speed, not its spin, so it does not let go of a locked wheel: the
+	# check stops the run there (doc/controller.md section 17.7).
+	out="$BATS_TEST_TMPDIR/s.csv"
+	run -0 --separate-stderr "$TS" --duration 20 --leader-brake 5 --set wheelrail.mu0=0.15 "$REF"
+	echo "$output" > "$out"
+	run -0 --separate-stderr "$BIN/metrics" "$out"
+	row=$output
+	assert_close "$(m max_wheel_slide)" 0.0119 0 0.002
+	run -1 --separate-stderr "$TS" --duration 20 --leader-brake 5 --set wheelrail.mu0=0.12 "$REF"
+	[[ "$stderr" == *"t = 7.28 s: car 6: wheelset 4 creepage = -0.50464: the wheel slides under the brake beyond 0.5"* ]]
+}
