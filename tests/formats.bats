@@ -31,8 +31,12 @@ setup_file() {
 	"$bin/metrics" "$d/gapref-tanh-couple.csv" >"$d/metrics-gapref.csv"
 	"$bin/metrics" "$d/trainsim-couple.csv" >"$d/metrics-couple.csv" 2>/dev/null
 	"$bin/metrics" "$d/trainsim-decouple.csv" >"$d/metrics-decouple.csv" 2>/dev/null
+	# and a leader brake during the coupling's approach (2D, 50 s): the
+	# safety events' columns, a contact after the brake among them
+	"$bin/trainsim" --duration 110 --leader-brake 50 "$d/gapref-exp-couple.csv" >"$d/trainsim-brake.csv" 2>/dev/null
 	{ "$bin/metrics" --label shape=exp --label process=couple "$d/trainsim-couple.csv"
 	  "$bin/metrics" --label shape=exp --label process=decouple "$d/trainsim-decouple.csv" | tail -n +2
+	  "$bin/metrics" --label shape=exp --label process=brake "$d/trainsim-brake.csv" | tail -n +2
 	} >"$d/metrics-table.csv" 2>/dev/null
 	"$bin/dcsweep" grid shape=tanh,exp process=couple,decouple seed=1,2 model=lumped >"$d/cases.csv"
 	"$bin/dcsweep" -j 2 "$d/cases.csv" >"$d/dcsweep.csv" 2>/dev/null
@@ -116,7 +120,7 @@ columns_with_empties() { echo "$output" | awk '$4 > 0 { print $1 }' | tr '\n' ' 
 	reads metrics-decouple metrics
 	[[ "$(columns_with_empties)" == *coupling_time_s* ]]
 	reads metrics-table metrics shape,process
-	# Both runs together leave no column without a value.
+	# The three runs together leave no column without a value.
 	[ "$(echo "$output" | awk '$2 == "num" && $3 == 0' | wc -l)" -eq 0 ]
 }
 
