@@ -158,7 +158,8 @@ dcsafety_has_event(const struct dcsafety *s)
 }
 
 void
-dcsafety_levels(const struct dcsafety *s, double t_s, int *leader, int *follower)
+dcsafety_levels(const struct dcsafety *s, double t_s, int latched, int *leader,
+    int *follower)
 {
 	*leader = *follower = BRAKES_NONE;
 	if (!s->active)
@@ -167,6 +168,10 @@ dcsafety_levels(const struct dcsafety *s, double t_s, int *leader, int *follower
 		*leader = (int)s->ev.leader_brake.level;
 	if (s->t_apply_s <= t_s + 1e-9)
 		*follower = (int)s->follower.level;
+	/* latched: the train line, at the leader's instant (dcsafety_follower
+	 * schedules it at the next control instant, after this row) */
+	if (latched && *leader > *follower)
+		*follower = *leader;
 }
 
 int

@@ -101,15 +101,15 @@ int dcsafety_follower(struct dcsafety *s, const struct comms *c, double t_s,
  * exist only then).  dcsafety_levels: the brake levels demanded at T_S,
  * the leader's from its event's instant on, the follower's from the
  * instant its brake is due (its reaction time after the message or the
- * timeout; a latched follower's from the control instant that sees the
- * leader braking).  dcsafety_lost_at: 1 when a message sent at T_S is
+ * timeout; LATCHED 1 while the end couplers are latched: the leader's
+ * level from its instant, the train line).  dcsafety_lost_at: 1 when a message sent at T_S is
  * lost.  dcsafety_abandoned: 1 once a brake has taken the approach over
  * (the leader braking, or the follower's brake due), so that a coupling
  * that did not happen was given up on purpose.
  */
 int dcsafety_has_event(const struct dcsafety *s);
-void dcsafety_levels(const struct dcsafety *s, double t_s, int *leader,
-    int *follower);
+void dcsafety_levels(const struct dcsafety *s, double t_s, int latched,
+    int *leader, int *follower);
 int dcsafety_lost_at(const struct dcsafety *s, double t_s);
 int dcsafety_abandoned(const struct dcsafety *s);
 

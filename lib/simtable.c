@@ -165,7 +165,8 @@ col_leader_brake(const struct sample_at *at)
 {
 	int l, f;
 
-	dcsafety_levels(&at->t->dc->safety, at->s->t_s, &l, &f);
+	dcsafety_levels(&at->t->dc->safety, at->s->t_s, at->t->view.coupled == 1,
+	    &l, &f);
 	return l;
 }
 
@@ -174,7 +175,8 @@ col_follower_brake(const struct sample_at *at)
 {
 	int l, f;
 
-	dcsafety_levels(&at->t->dc->safety, at->s->t_s, &l, &f);
+	dcsafety_levels(&at->t->dc->safety, at->s->t_s, at->t->view.coupled == 1,
+	    &l, &f);
 	return f;
 }
 

@@ -137,13 +137,19 @@ at() {
 # m NAME: column NAME of the metrics row in $row.
 m() { echo "$row" | csv_col "$1"; }
 
+# sim_metrics OUT TRAINSIM-ARGUMENTS...: the run (exit 0) into OUT, its
+# metrics row into $row.
+sim_metrics() {
+	run -0 --separate-stderr "$TS" "${@:2}"
+	echo "$output" > "$1"
+	run -0 --separate-stderr "$BIN/metrics" "$1"
+	row=$output
+}
+
 @test "safety: metrics of a leader emergency brake: each train's stop against the closed form with the build-up lag, both models" {
 	for mo in lumped 2d; do
 		out="$BATS_TEST_TMPDIR/$mo.csv"
-		run -0 --separate-stderr "$TS" --model "$mo" --duration 40 --leader-brake 5 "$REF"
-		echo "$output" > "$out"
-		run -0 --separate-stderr "$BIN/metrics" "$out"
-		row=$output
+		sim_metrics "$out" --model "$mo" --duration 40 --leader-brake 5 "$REF"
 		echo "$mo: $row"
 		[ "$(m event_time_s)" = 5 ]
 		[ "$(m leader_brake_time_s)" = 5 ]
@@ -290,4 +296,23 @@ m() { echo "$row" | csv_col "$1"; }
 	assert_close "$(m max_wheel_slide)" 0.0119 0 0.002
 	run -1 --separate-stderr "$TS" --duration 20 --leader-brake 5 --set wheelrail.mu0=0.12 "$REF"
 	[[ "$stderr" == *"t = 7.28 s: car 6: wheelset 4 creepage = -0.50464: the wheel slides under the brake beyond 0.5"* ]]
+}
+
+@test "safety: a latched pair brakes as one train: both brake columns at the leader's instant, no unplanned contact, one stop, little force in the end coupler" {
+	"$BIN/gapref" --shape exp --process couple > "$BATS_TEST_TMPDIR/exp.csv" 2>/dev/null
+	out="$BATS_TEST_TMPDIR/s.csv"
+	sim_metrics "$out" --model lumped --duration 100 --leader-brake 80 "$BATS_TEST_TMPDIR/exp.csv"
+	[ "$(at 80 coupled "$out")$(at 79.99 follower_brake "$out")$(at 80 follower_brake "$out")" = 102 ]
+	[ "$(m coupling_time_s)" = 74.64 ]
+	[ "$(m follower_brake_time_s)" = 80 ]
+	[ "$(m unplanned_contact_time_s)" = "" ]
+	# Every car braked at the same rate (the blend's split by effective
+	# mass, doc/controller.md section 17.1): the end coupler carries
+	# 238 N at most (measured; bound 1 kN), and the two trains stop
+	# together, within a 10 ms row, as the leader alone (217.01 m, the
+	# closed form of the test above, within 0.5 m).
+	[ "$(echo "$(m max_end_coupler_force_event_N) < 1000" | bc -l)" -eq 1 ]
+	assert_close "$(m follower_stop_time_s)" "$(m leader_stop_time_s)" 0 0.011
+	assert_close "$(m leader_stop_dist_m)" 217.01 0 0.5
+	assert_close "$(m follower_stop_dist_m)" "$(m leader_stop_dist_m)" 0 0.01
 }
