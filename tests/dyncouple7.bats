@@ -37,10 +37,13 @@ check_header() {
 	check_header <"$BATS_TEST_TMPDIR/e"
 }
 
-@test "dyncouple.7: trainsim's columns, --full, and --print-params'" {
+@test "dyncouple.7: trainsim's columns, --full, a brake event's, and --print-params'" {
 	run -0 bash -c "'$BIN/gapref' --shape exp --process couple --dt 0.1 |
 	    '$BIN/trainsim' --model lumped --duration 0.2 --full > '$BATS_TEST_TMPDIR/d'"
 	check_header <"$BATS_TEST_TMPDIR/d"
+	run -0 bash -c "'$BIN/gapref' --shape exp --process couple --dt 0.1 |
+	    '$BIN/trainsim' --model lumped --duration 0.2 --leader-brake 0.1 > '$BATS_TEST_TMPDIR/e' 2>/dev/null"
+	check_header <"$BATS_TEST_TMPDIR/e"
 	run -0 bash -c "'$BIN/trainsim' --train single --model lumped --duration 0.1 > '$BATS_TEST_TMPDIR/s'"
 	check_header <"$BATS_TEST_TMPDIR/s"
 	run -0 bash -c "'$BIN/trainsim' --print-params > '$BATS_TEST_TMPDIR/p'"
