@@ -23,6 +23,7 @@
 	"       metrics --help | --version\n"
 
 #define MAX_LABELS 64
+#define MAX_COUPLERS 256        /* couplerN_force_N columns read */
 #define LABEL_LEN  256
 
 /* --help's option lines, the defaults from metrics_options_default. */
@@ -77,7 +78,7 @@ static const char *const trainsim_columns[] = {
 	"unplanned_contact_time_s", "unplanned_contact_speed_kmh",
 	"max_end_coupler_force_event_N", "leader_stop_time_s",
 	"leader_stop_dist_m", "follower_stop_time_s", "follower_stop_dist_m",
-	"max_wheel_slide",
+	"max_wheel_slide", "max_coupler_force_event_N",
 };
 #define NGAPREF   ((int)(sizeof(gapref_columns) / sizeof(gapref_columns[0])))
 #define NTRAINSIM ((int)(sizeof(trainsim_columns) / sizeof(trainsim_columns[0])))
@@ -296,11 +297,30 @@ struct trainsim_cols {
 	int t, gap, coupled, force, acc;        /* required */
 	int rate, leader_v, transition, t_end;  /* optional */
 	int follower_v, leader_brake, follower_brake, radio_loss, slide;
+	int ncouplers, coupler[MAX_COUPLERS];   /* couplerN_force_N (--full) */
 };
+
+/* 1 when NAME is couplerN_force_N, N a whole number. */
+static int
+is_coupler_force(const char *name)
+{
+	static const char pre[] = "coupler", suf[] = "_force_N";
+	size_t n = strlen(name), i = sizeof(pre) - 1;
+
+	if (strncmp(name, pre, i) != 0 || n <= i + sizeof(suf) - 1 ||
+	    strcmp(name + n - (sizeof(suf) - 1), suf) != 0)
+		return 0;
+	for (; i < n - (sizeof(suf) - 1); i++)
+		if (name[i] < '0' || name[i] > '9')
+			return 0;
+	return 1;
+}
 
 static void
 find_trainsim_cols(struct csvin *in, struct trainsim_cols *c)
 {
+	int i;
+
 	if ((c->t = csvin_require(in, "t_s")) < 0 ||
 	    (c->gap = csvin_require(in, "gap_m")) < 0 ||
 	    (c->coupled = csvin_require(in, "coupled")) < 0 ||
@@ -317,6 +337,14 @@ find_trainsim_cols(struct csvin *in, struct trainsim_cols *c)
 	c->follower_brake = csvin_column(in, "follower_brake");
 	c->radio_loss = csvin_column(in, "radio_loss");
 	c->slide = csvin_column(in, "wheel_slide");
+	c->ncouplers = 0;
+	for (i = 0; i < csvin_ncols(in); i++)
+		if (is_coupler_force(csvin_colname(in, i))) {
+			if (c->ncouplers == MAX_COUPLERS)
+				errx(1, "%s: more than %d couplerN_force_N columns",
+				    csvin_name(in), MAX_COUPLERS);
+			c->coupler[c->ncouplers++] = i;
+		}
 }
 
 /* The safety events' optional columns of the current row into R. */
@@ -324,6 +352,8 @@ static void
 read_event_cols(struct csvin *in, const struct trainsim_cols *c,
     struct metrics_row *r)
 {
+	int i;
+
 	if (c->follower_v >= 0)
 		r->follower_v_mps = number_or_empty(in, c->follower_v);
 	if (c->leader_brake >= 0)
@@ -334,6 +364,10 @@ read_event_cols(struct csvin *in, const struct trainsim_cols *c,
 		r->radio_loss = flag_or_empty(in, c->radio_loss);
 	if (c->slide >= 0)
 		r->wheel_slide = number_or_empty(in, c->slide);
+	r->coupler_force_N = NAN;
+	for (i = 0; i < c->ncouplers; i++)
+		r->coupler_force_N = fmax(r->coupler_force_N,
+		    fabs(number_or_empty(in, c->coupler[i])));
 }
 
 /* Reads the current row into R (ROWS read before it). */
@@ -390,6 +424,8 @@ write_event_cols(struct csvout *out, const struct metrics_trainsim *m)
 	num_or_blank(out, has, t);
 	num_or_blank(out, has, d);
 	num_or_blank(out, m->has_slide, m->max_slide);
+	num_or_blank(out, m->has_event && m->has_coupler_event,
+	    m->max_coupler_force_event_N);
 }
 
 static void
@@ -430,7 +466,7 @@ run_trainsim(struct csvin *in, struct csvout *out, const struct labels *lb,
 	struct metrics_row row = { .gap_rate_mps = NAN, .leader_v_mps = NAN,
 	    .transition = -1, .t_end_s = NAN, .follower_v_mps = NAN,
 	    .leader_brake = -1, .follower_brake = -1, .radio_loss = -1,
-	    .wheel_slide = NAN };
+	    .wheel_slide = NAN, .coupler_force_N = NAN };
 	struct trainsim_cols cols;
 	char last_t[64] = "", t_end[64] = "";
 	int r;

@@ -186,6 +186,11 @@ track_events(struct metrics_trainsim *m, const struct metrics_row *r,
 	if (!m->has_event)
 		return;
 	m->max_force_event_N = fmax(m->max_force_event_N, force);
+	if (!isnan(r->coupler_force_N)) {
+		m->has_coupler_event = 1;
+		m->max_coupler_force_event_N = fmax(m->max_coupler_force_event_N,
+		    r->coupler_force_N);
+	}
 	if (apart)
 		m->apart_since_event = 1;
 	else if (m->apart_since_event && !m->has_unplanned) {

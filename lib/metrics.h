@@ -77,7 +77,8 @@ void metrics_gapref_add(struct metrics_gapref *m, double rate_mps,
  *   the reference planned; its speed, as the contact speed's, the
  *   closing speed -gap_rate on the last row apart, km/h (a pair already
  *   latched or touching at the event has none until the faces part);
- *   the largest |end coupler force| over the rows from the event on;
+ *   the largest |end coupler force| over the rows from the event on, and
+ *   of every coupler's (the couplerN_force_N columns of --full);
  *   the stops: each train's from the leader's brake instant, or in a run
  *   without a leader brake the follower's from the event instant (the
  *   loss that sets its fallback off), to the first row with the train's speed (leader_v_mps,
@@ -125,6 +126,7 @@ struct metrics_row {
 	int follower_brake;      /* the same */
 	int radio_loss;          /* 0 or 1; -1 when the stream has no such column */
 	double wheel_slide;      /* NAN when the stream has none (or lumped) */
+	double coupler_force_N;  /* the largest |couplerN_force_N|; NAN: none */
 };
 
 struct metrics_trainsim {
@@ -183,6 +185,8 @@ struct metrics_trainsim {
 	struct metrics_stop follower_stop_event;  /* from the event instant */
 	int has_slide;
 	double max_slide;
+	int has_coupler_event;
+	double max_coupler_force_event_N;
 };
 
 void metrics_trainsim_init(struct metrics_trainsim *m,

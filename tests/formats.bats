@@ -31,9 +31,10 @@ setup_file() {
 	"$bin/metrics" "$d/gapref-tanh-couple.csv" >"$d/metrics-gapref.csv"
 	"$bin/metrics" "$d/trainsim-couple.csv" >"$d/metrics-couple.csv" 2>/dev/null
 	"$bin/metrics" "$d/trainsim-decouple.csv" >"$d/metrics-decouple.csv" 2>/dev/null
-	# and a leader brake during the coupling's approach (2D, 50 s): the
-	# safety events' columns, a contact after the brake among them
-	"$bin/trainsim" --duration 110 --leader-brake 50 "$d/gapref-exp-couple.csv" >"$d/trainsim-brake.csv" 2>/dev/null
+	# and a leader brake during the coupling's approach (2D, 50 s, every
+	# coupler's column): the safety events' columns, a contact after the
+	# brake among them
+	"$bin/trainsim" --duration 110 --full --rate 20 --leader-brake 50 "$d/gapref-exp-couple.csv" >"$d/trainsim-brake.csv" 2>/dev/null
 	{ "$bin/metrics" --label shape=exp --label process=couple "$d/trainsim-couple.csv"
 	  "$bin/metrics" --label shape=exp --label process=decouple "$d/trainsim-decouple.csv" | tail -n +2
 	  "$bin/metrics" --label shape=exp --label process=brake "$d/trainsim-brake.csv" | tail -n +2

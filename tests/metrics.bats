@@ -75,7 +75,7 @@ sine_stream() {
 @test "metrics: a coupling run: coupling time, forces, acceleration and jerk" {
 	coupling_stream >"$BATS_TEST_TMPDIR/c.csv"
 	run -0 "$BIN/metrics" "$BATS_TEST_TMPDIR/c.csv"
-	assert_line --index 0 "coupling_time_s,decoupling_time_s,max_end_coupler_force_N,max_acc_mps2,max_jerk_mps3,max_acc_10s_mps2,max_jerk_10s_mps3,impacts,max_impact_force_N,release_time_s,release_contacts,max_release_contact_force_N,contact_speed_kmh,max_end_coupler_force_10s_N,process_time_s,process_length_m,max_comfort_jerk_mps3,max_comfort_jerk_10s_mps3,min_gap_m,event_time_s,leader_brake_time_s,follower_brake_time_s,unplanned_contact_time_s,unplanned_contact_speed_kmh,max_end_coupler_force_event_N,leader_stop_time_s,leader_stop_dist_m,follower_stop_time_s,follower_stop_dist_m,max_wheel_slide"
+	assert_line --index 0 "coupling_time_s,decoupling_time_s,max_end_coupler_force_N,max_acc_mps2,max_jerk_mps3,max_acc_10s_mps2,max_jerk_10s_mps3,impacts,max_impact_force_N,release_time_s,release_contacts,max_release_contact_force_N,contact_speed_kmh,max_end_coupler_force_10s_N,process_time_s,process_length_m,max_comfort_jerk_mps3,max_comfort_jerk_10s_mps3,min_gap_m,event_time_s,leader_brake_time_s,follower_brake_time_s,unplanned_contact_time_s,unplanned_contact_speed_kmh,max_end_coupler_force_event_N,leader_stop_time_s,leader_stop_dist_m,follower_stop_time_s,follower_stop_dist_m,max_wheel_slide,max_coupler_force_event_N"
 	# The first row with coupled = 1 is t = 50 s exactly.
 	[ "$(echo "$output" | csv_col coupling_time_s)" = 50 ]
 	# Closing at 0.02 m/s on the last row before the touch: 0.072 km/h
@@ -296,9 +296,9 @@ tension_release_stream() {
 	# has settled on its slope, 0.3 m/s^3 (decay exp(-zeta w t) = e^-44;
 	# tolerance 1e-9).
 	# The comfort jerk (field 17) has a value, its 10 s maximum none, and
-	# the smallest gap before any coupling is 1 m; the 11 columns of the
+	# the smallest gap before any coupling is 1 m; the 12 columns of the
 	# safety events are empty (no leader_brake or radio_loss column).
-	[ "$(echo "$output" | sed -n 2p | cut -d, -f1-4,6-16,18-)" = ",,0,0.2,,,,,,,,,,,,,1,,,,,,,,,,," ]
+	[ "$(echo "$output" | sed -n 2p | cut -d, -f1-4,6-16,18-)" = ",,0,0.2,,,,,,,,,,,,,1,,,,,,,,,,,," ]
 	assert_close "$(echo "$output" | csv_col max_jerk_mps3)" 0.3 1e-9
 }
 
@@ -813,4 +813,18 @@ brake_stream() {
 	brake_stream | sed '3s/,0,0\.001$/,0.5,0.001/' >"$BATS_TEST_TMPDIR/r.csv"
 	run -1 "$BIN/metrics" "$BATS_TEST_TMPDIR/r.csv"
 	assert_output "metrics: $BATS_TEST_TMPDIR/r.csv:3: radio_loss: must be 0 or 1: '0.5'"
+}
+
+@test "metrics: every coupler's largest force after the event, from the couplerN_force_N columns" {
+	# coupler1 -3 kN before the brake at 1 s, then 2 kN; coupler2 -5 kN
+	# at 2 s; coupler12 (an unrelated name, coupler12_deflection_m, read
+	# as no force) 9 m: the largest after the event, 5 kN.
+	printf '%s\n' t_s,gap_m,coupled,end_coupler_force_N,f1_acc_mps2,leader_brake,coupler1_force_N,coupler2_force_N,coupler12_deflection_m \
+	    0,1,0,0,0,0,-3000,0,9 1,1,0,0,0,2,2000,0,9 2,1,0,0,0,2,0,-5000,9 3,1,0,0,0,2,0,0,9 >"$BATS_TEST_TMPDIR/c.csv"
+	run -0 --separate-stderr "$BIN/metrics" "$BATS_TEST_TMPDIR/c.csv"
+	[ "$(echo "$output" | csv_col max_coupler_force_event_N)" = 5000 ]
+	[ "$(echo "$output" | csv_col max_end_coupler_force_event_N)" = 0 ]
+	cut -d, -f1-6 "$BATS_TEST_TMPDIR/c.csv" >"$BATS_TEST_TMPDIR/n.csv"
+	run -0 --separate-stderr "$BIN/metrics" "$BATS_TEST_TMPDIR/n.csv"
+	[ "$(echo "$output" | csv_col max_coupler_force_event_N)" = "" ]
 }

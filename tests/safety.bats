@@ -316,3 +316,27 @@ sim_metrics() {
 	assert_close "$(m leader_stop_dist_m)" 217.01 0 0.5
 	assert_close "$(m follower_stop_dist_m)" "$(m leader_stop_dist_m)" 0 0.01
 }
+
+@test "safety: every coupler's force after the event (--full): a latched pair's service brake loads the end trailers' couplers with their share of the dynamic brake" {
+	"$BIN/gapref" --shape exp --process couple > "$BATS_TEST_TMPDIR/exp.csv" 2>/dev/null
+	out="$BATS_TEST_TMPDIR/s.csv"
+	# Full service: the dynamic brake on the motor cars alone (all of
+	# the 0.9 m/s^2 once the speed has dropped into the envelope), so
+	# an end trailer is braked through its coupler: its effective mass
+	# (46.75 t: 56.1 kN / 1.2 m/s^2, doc/controller.md section 17.1)
+	# times 0.9 m/s^2, 42.1 kN (measured 42.2 kN; tolerance 2 kN, the
+	# trailer's own resistance and the brake's build-up); the end coupler,
+	# between two trailers alike, about 1 kN (measured 0.98 kN).
+	sim_metrics "$out" --model lumped --full --rate 20 --duration 110 \
+	    --leader-brake 80:service "$BATS_TEST_TMPDIR/exp.csv"
+	assert_close "$(m max_coupler_force_event_N)" 42100 0 2000
+	[ "$(echo "$(m max_end_coupler_force_event_N) < 2000" | bc -l)" -eq 1 ]
+	# Emergency: friction on every car by its effective mass, the couplers
+	# nearly unloaded (measured 2.06 kN at most; bound 5 kN).
+	sim_metrics "$out" --model lumped --full --rate 20 --duration 110 \
+	    --leader-brake 80 "$BATS_TEST_TMPDIR/exp.csv"
+	[ "$(echo "$(m max_coupler_force_event_N) < 5000" | bc -l)" -eq 1 ]
+	# Without --full: empty.
+	sim_metrics "$out" --model lumped --rate 20 --duration 110 --leader-brake 80 "$BATS_TEST_TMPDIR/exp.csv"
+	[ "$(m max_coupler_force_event_N)" = "" ]
+}
