@@ -1,6 +1,7 @@
 #!/usr/bin/env bats
 # The examples no other test runs (demo.sh, rg-sweep.sh, seeds.sh,
-# safety.sh, and through them sweep-common.sh and plot-run.sh), with small
+# safety.sh, d0-bisect.sh, safety-sensitivity.sh, safety-radio.sh,
+# safety-after.sh, and through them sweep-common.sh and plot-run.sh), with small
 # arguments so that each test takes seconds; and the exit status of an
 # example whose tool fails inside a pipeline (bash's pipefail: the
 # examples re-run themselves under bash when started with sh).
@@ -66,6 +67,69 @@ setup() {
 	[ "$(printf '%s\n' "${lines[@]:1}" | cut -d, -f1,2 | tr '\n' ' ')" = "tanh,40 tanh,60 exp,40 exp,60 " ]
 	TRAINSIM_OPTS="--no-such-option" BRAKES=40 run -2 sh "$TOP/examples/safety.sh"
 	assert_output --partial "trainsim: --no-such-option: unknown option"
+}
+
+@test "examples/d0-bisect.sh: the bisection's bracket holds the gap lost from d0, and a bad option fails it (lumped, 80 km/h, to 4 m)" {
+	TRAINSIM_OPTS="--model lumped" run -0 --separate-stderr bash "$TOP/examples/d0-bisect.sh" 80 4
+	assert_line --index 0 "speed_kmh,d0_m,d0_rounded_m,d0_ws1_m,de1_de2_m,min_gap_at_d0_m,gap_lost_m,contact_from_m,safe_from_m,min_gap_at_safe_m,runs,failed_after_contact"
+	[ "${#lines[@]}" -eq 2 ]
+	IFS=, read -r v d0 d0r d0n de g0 lost lo hi ghi n f <<<"${lines[1]}"
+	# d0calc's numbers at 80 km/h (man d0calc: 33.13 m, 34 rounded;
+	# --ws 1: 25.49 m)
+	[ "$v" = 80 ] && [ "$d0r" = 34 ]
+	assert_close "$d0" 33.1325 0 1e-4
+	assert_close "$d0n" 25.4866 0 1e-4
+	# From [0, 34] halved to at most 4 m: 4 runs after the one from d0.
+	[ "$n" -eq 5 ]
+	awk -v l="$lo" -v h="$hi" 'BEGIN { exit !(h - l <= 4 && h > l) }'
+	# The gap lost does not depend on the starting gap (doc/safety.md;
+	# measured 17.99 m lumped): the bracket holds it.
+	awk -v l="$lo" -v h="$hi" -v g="$lost" 'BEGIN { exit !(l <= g && g <= h) }'
+	awk -v g="$ghi" 'BEGIN { exit !(g > 0) }'
+	TRAINSIM_OPTS="--no-such-option" run -2 sh "$TOP/examples/d0-bisect.sh" 80 4
+	assert_output --partial "trainsim: --no-such-option: unknown option"
+}
+
+@test "examples/safety-sensitivity.sh (through examples/safety-common.sh): one row a shape and setting, a longer delay a faster contact (lumped, seed 1, brakes at 90 and 55 s)" {
+	SEEDS=1 TANH_BRAKES=90 EXP_BRAKES=55 REACTIONS=0.4 DELAYS="0.045 0.2" TRAINSIM_OPTS="--model lumped" \
+	    run -0 --separate-stderr bash "$TOP/examples/safety-sensitivity.sh"
+	assert_line --index 0 "shape,reaction_time_s,delay_mean_s,cases,contacts,over_5kmh,max_contact_speed_kmh,at_brake_s,at_seed,mean_seed_max_kmh,min_gap_no_contact_m,rescued,failed"
+	[ "${#lines[@]}" -eq 5 ]
+	[ "$(printf '%s\n' "${lines[@]:1}" | cut -d, -f1-5 | tr '\n' ' ')" = "tanh,0.4,0.045,1,1 tanh,0.4,0.2,1,1 exp,0.4,0.045,1,1 exp,0.4,0.2,1,1 " ]
+	# The 0.155 s more delay adds (1.2 m/s^2 * 0.155 s)*3.6 = 0.67 km/h
+	# to the contact (measured 6.76 -> 7.41 km/h tanh, 6.73 -> 7.39 exp).
+	a=$(echo "${lines[1]}" | cut -d, -f7) b=$(echo "${lines[2]}" | cut -d, -f7)
+	assert_close "$(echo "$b - $a" | bc -l)" 0.67 0 0.1
+	TRAINSIM_OPTS="--no-such-option" SEEDS=1 TANH_BRAKES=90 REACTIONS=0.4 DELAYS=0.045 \
+	    run -2 sh "$TOP/examples/safety-sensitivity.sh"
+}
+
+@test "examples/safety-radio.sh: a 2 s loss where the approach closes fastest trips the fallback: no contact, no coupling, the run to its end (lumped, seed 1)" {
+	SEEDS=1 LOSSES=2 CASES=tanh:couple:90 TRAINSIM_OPTS="--model lumped" \
+	    run -0 --separate-stderr bash "$TOP/examples/safety-radio.sh"
+	assert_line --index 0 "shape,process,loss_from_s,loss_s,cases,min_gap_m,contacts,max_contact_speed_kmh,impacts_runs,couplings,mean_coupling_or_decoupling_s,mean_comfort_jerk_mps3,mean_comfort_jerk_10s_mps3,rescued,failed"
+	# without the loss: coupled, touching at a few hundredths of a km/h
+	[[ "${lines[1]}" == tanh,couple,,0,1,*,1,*,0,1,* ]]
+	# the loss: no contact, no coupling, no failed case (dcsweep names a
+	# run that fails), a gap left of more than 10 m (measured 14.73 m)
+	[[ "${lines[2]}" == tanh,couple,90,2,1,*,0,,0,0,,*,,0,0 ]]
+	awk -v g="$(echo "${lines[2]}" | cut -d, -f6)" 'BEGIN { exit !(g > 10) }'
+	# seed 1's stream: the follower's brake the timeout plus the reaction
+	# after the loss's start (90 + 0.2 + 0.4 s, seen at the 0.01 s
+	# control instant), and its stop
+	assert_line --index 3 "shape,process,loss_from_s,loss_s,fallback_t_s,stop_s,stop_m,gap_at_stop_m"
+	[[ "${lines[4]}" == tanh,couple,90,2,90.59*,*,*,* ]]
+}
+
+@test "examples/safety-after.sh: a brake after the coupling keeps the train latched, a brake during the opening is summarised (lumped, seed 1)" {
+	SEEDS=1 KINDS=emergency AFTER=1 TANH_OPEN=31 EXP_OPEN=31 TRAINSIM_OPTS="--model lumped" \
+	    run -0 --separate-stderr bash "$TOP/examples/safety-after.sh"
+	assert_line --index 0 "shape,kind,after_s,seed,coupling_time_s,brake_t_s,max_end_coupler_force_coupling_N,max_end_coupler_force_after_N,max_coupler_force_after_N,coupler,latched,stop_s,trainsim_status"
+	[[ "${lines[1]}" == tanh,emergency,1,1,*,*,*,*,*,*,1,*,0 ]]
+	[[ "${lines[2]}" == exp,emergency,1,1,*,*,*,*,*,*,1,*,0 ]]
+	assert_line --index 3 --partial "shape,kind,brake_t_s,seed,gap_at_brake_m,"
+	[[ "${lines[4]}" == tanh,emergency,31,1,*,0 ]]
+	[[ "${lines[5]}" == exp,emergency,31,1,*,0 ]]
 }
 
 @test "examples/trainsim-cruise.sh: a missing track file fails the script, and no speed band is printed" {

@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+# Radio loss at the worst moments of a coupling's approach and of a
+# decoupling (doc/safety.md): every leader message sent in [T, T + L)
+# lost, L of LOSSES, at the instant the approach closes fastest (tanh
+# 90 s, exp 55 s), the decoupling's release (30 s) and where its gap
+# opens fastest (tanh 120 s, exp 55 s); each case also without a loss.
+# Through dcsweep over seeds 1..SEEDS (the default disturbances, each
+# tool's defaults), one row a case and loss (and a shape and process
+# without one): the runs, how many tripped
+# the fallback (seed 1's stream: the follower's brake), the smallest gap
+# (coupling: before it; decoupling: from the decoupling on), the
+# contacts and the largest contact speed, the impacts after a release,
+# the couplings (a fallback ends the approach: the follower stops),
+# the mean coupling or decoupling time and comfort jerk (over the run
+# and within 10 s of the coupling or decoupling), the cases that failed
+# after a contact (rescued, counted) and before one (left out); then
+# from seed 1's stream the fallback's cost: the follower's brake instant,
+# its stop's duration (to |v| < 0.05 m/s) and length, and the gap when
+# it stopped.  With DIR: every case's row (DIR/safety-radio-rows.csv),
+# the failed ones, and with gnuplot the smallest gap against the loss
+# (DIR/safety-radio.png).
+# Usage: sh examples/safety-radio.sh [DIR]
+#        SEEDS=5, LOSSES="0.1 0.2 0.5 1 2 5", CASES="tanh:couple:90
+#        exp:couple:55 tanh:decouple:30 exp:decouple:30 tanh:decouple:120
+#        exp:decouple:55"; extra trainsim options in $TRAINSIM_OPTS;
+#        JOBS=n for dcsweep -j
+[ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@"    # sh x.sh too: pipefail
+set -euo pipefail
+dir=${1:-}	# before safety-common.sh sets the arguments to $TRAINSIM_OPTS
+opts=${TRAINSIM_OPTS:-}
+. "$(dirname "$0")/safety-common.sh"
+seeds=${SEEDS:-5}
+losses=${LOSSES:-0.1 0.2 0.5 1 2 5}
+seen=""
+cases=${CASES:-tanh:couple:90 exp:couple:55 tanh:decouple:30 exp:decouple:30 tanh:decouple:120 exp:decouple:55}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+: >"$tmp/all.csv"
+: >"$tmp/failed.csv"
+echo "shape,process,loss_from_s,loss_s,fallback_t_s,stop_s,stop_m,gap_at_stop_m" >"$tmp/cost.csv"
+for c in $cases; do
+	IFS=: read -r shape proc t <<<"$c"
+	wins=none	# each shape and process once without a loss
+	case " $seen " in *" $shape:$proc "*) wins="" ;; esac
+	seen="$seen $shape:$proc"
+	for l in $losses; do
+		wins="$wins $t:$(awk -v t="$t" -v l="$l" 'BEGIN { printf "%.6g", t + l }')"
+	done
+	sweep_each "$tmp/all.csv" "$tmp/failed.csv" radio-loss "$wins" \
+	    shape="$shape" process="$proc" seed=1.."$seeds"
+	# seed 1's stream: the fallback's brake and the follower's stop
+	gapref --shape "$shape" --process "$proc" --quiet >"$tmp/ref.csv"
+	for w in $wins; do
+		[ "$w" != none ] || continue
+		# shellcheck disable=SC2086
+		trainsim --quiet $opts --radio-loss "$w" "$tmp/ref.csv" >"$tmp/s.csv" 2>"$tmp/err" ||
+			{ grep -v '^trainsim: \(leader\|follower\) brake\|radio' "$tmp/err" >&2 || :; }
+		tb=$(sed -n 's/^trainsim: follower brake at \([0-9.]*\) s.*/\1/p' "$tmp/err")
+		awk -F, -v OFS=, -v p="$shape,$proc,$t" -v w="$w" -v tb="$tb" '
+			NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
+			tb != "" && $1 >= tb - 1e-9 && x0 == "" { x0 = 1; d = 0; tp = $1; vp = $c["follower_v_mps"] }
+			x0 != "" && !done {
+				v = $c["follower_v_mps"]
+				d += ($1 - tp) * (v + vp) / 2; tp = $1; vp = v
+				if (v < 0.05) { done = 1; ts = $1; g = $c["gap_m"] }
+			}
+			END {
+				split(w, a, ":")
+				if (tb == "") { print p, sprintf("%.6g", a[2] - a[1]), "", "", "", ""; exit }
+				printf "%s,%.6g,%s,%s,%s,%s\n", p, a[2] - a[1], tb,
+				    done ? sprintf("%.4g", ts - tb) : "", done ? sprintf("%.4g", d) : "",
+				    done ? sprintf("%.4g", g) : ""
+			}' "$tmp/s.csv" >>"$tmp/cost.csv"
+	done
+done
+echo "shape,process,loss_from_s,loss_s,cases,min_gap_m,contacts,max_contact_speed_kmh,impacts_runs,couplings,mean_coupling_or_decoupling_s,mean_comfort_jerk_mps3,mean_comfort_jerk_10s_mps3,rescued,failed"
+awk -F, '
+	FNR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; file++; next }
+	{
+		w = $c["radio-loss"]
+		if (w == "") { t = ""; l = 0 } else { split(w, a, ":"); t = a[1]; l = a[2] - a[1] }
+		g = $c["shape"] "," $c["process"] "," t "," sprintf("%.6g", l)
+	}
+	file == 2 { if ($c["rescued"] == 1) rs[g]++; else nf[g]++; if (!(g in n)) { order[++ng] = g; n[g] = 0 } next }
+	{
+		if (!(g in n)) order[++ng] = g
+		n[g]++
+		m = $c["min_gap_m"]
+		if (m != "" && (!(g in mg) || m + 0 < mg[g])) mg[g] = m
+		v = $c["contact_speed_kmh"]
+		if (v != "") { hit[g]++; if (!(g in best) || v + 0 > best[g]) best[g] = v }
+		if ($c["impacts"] + 0 > 0) imp[g]++
+		tc = $c["process"] == "couple" ? $c["coupling_time_s"] : $c["decoupling_time_s"]
+		if ($c["coupling_time_s"] != "") cp[g]++
+		if (tc != "") { st[g] += tc; sn[g]++ }
+		sj[g] += $c["max_comfort_jerk_mps3"]
+		if ($c["max_comfort_jerk_10s_mps3"] != "") { sj10[g] += $c["max_comfort_jerk_10s_mps3"]; nj10[g]++ }
+	}
+	END {
+		for (i = 1; i <= ng; i++) {
+			g = order[i]
+			printf "%s,%d,%s,%d,%s,%d,%d,%s,%s,%s,%d,%d\n", g, n[g],
+			    mg[g] == "" ? "" : sprintf("%.4g", mg[g]), hit[g],
+			    best[g] == "" ? "" : sprintf("%.4g", best[g]), imp[g], cp[g],
+			    sn[g] ? sprintf("%.5g", st[g] / sn[g]) : "",
+			    n[g] ? sprintf("%.4g", sj[g] / n[g]) : "",
+			    nj10[g] ? sprintf("%.4g", sj10[g] / nj10[g]) : "", rs[g], nf[g]
+		}
+	}' "$tmp/all.csv" "$tmp/failed.csv" | tee "$tmp/summary.csv"
+echo
+cat "$tmp/cost.csv"
+[ -n "$dir" ] || exit 0
+mkdir -p "$dir"
+cp "$tmp/all.csv" "$dir/safety-radio-rows.csv"
+cp "$tmp/failed.csv" "$dir/safety-radio-failed.csv"
+cp "$tmp/cost.csv" "$dir/safety-radio-cost.csv"
+. "$(dirname "$0")/plot-common.sh"
+no_gnuplot safety-radio.sh && exit 0
+plot=""
+for c in $cases; do
+	IFS=: read -r shape proc t <<<"$c"
+	awk -F, -v s="$shape" -v p="$proc" -v t="$t" '$1 == s && $2 == p && $3 == t && $4 > 0 { print $4 "," $6 }' \
+	    "$tmp/summary.csv" >"$tmp/$shape-$proc-$t.dat"
+	plot="$plot\"$tmp/$shape-$proc-$t.dat\" using 1:2 with linespoints title \"$shape $proc, loss from $t s\", "
+done
+{
+	png_terminal 800 500 "$dir/safety-radio.png"
+	cat <<GP
+set title "Radio loss: the smallest gap over $seeds seeds (coupling: before it; decoupling: after it)"
+set xlabel "loss, s"
+set ylabel "smallest gap, m"
+set logscale x
+plot ${plot%, }
+GP
+} | "$gp"
+echo "safety-radio.sh: $dir/safety-radio.png" >&2
