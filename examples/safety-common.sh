@@ -27,20 +27,25 @@ sweep_each() {
 		dcsweep -j "${JOBS:-2}" -r "$tmp/sweep.d" "$tmp/cases.csv" >"$tmp/rows.csv" \
 		    2>"$tmp/sweep.err" && rc=0 || rc=$?
 		[ "$rc" -le 1 ] || { cat "$tmp/sweep.err" >&2; exit "$rc"; }
-		if [ -s "$out" ]; then tail -n +2 "$tmp/rows.csv" >>"$out"
+		# (no rows at all when every case failed: not even the header)
+		if [ ! -s "$tmp/rows.csv" ]; then :
+		elif [ -s "$out" ]; then tail -n +2 "$tmp/rows.csv" >>"$out"
 		else cat "$tmp/rows.csv" >"$out"; fi
 		[ -s "$failed" ] || echo "$(head -n 1 "$tmp/cases.csv"),rescued,message" >"$failed"
 		# "dcsweep: FILE:LINE: tool: message": the case's line, and why
 		sed -n 's/^dcsweep: [^ ]*:\([0-9]*\): \(.*\)/\1 \2/p' "$tmp/sweep.err" |
 		while read -r n m; do
-			job=$(sed -n "$((n - 1))p" "$tmp/sweep.d/jobs")
+			job=$(sed -n "$((n - 1))p" "$tmp/sweep.d/jobs")	# case n - 1's job
+			# (d0calc reads a stdin that is not a terminal: not the loop's)
 			job=${job#dcsweep run }
 			job=${job% \'|\' metrics}
-			eval "${job//\'|\'/|}" >"$tmp/rescue.csv" 2>/dev/null || :
+			eval "${job//\'|\'/|}" </dev/null >"$tmp/rescue.csv" 2>/dev/null || :
 			rc=0
 			if [ -s "$tmp/rescue.csv" ] && awk -F, 'NR > 1 && $2 <= 0 { t = 1; exit } END { exit !t }' "$tmp/rescue.csv"; then
 				cut_end "$tmp/rescue.csv"
-				echo "$(sed -n "${n}p" "$tmp/cases.csv"),,,,,,$(metrics "$tmp/rescue.csv" 2>/dev/null | tail -n 1)" >>"$out"
+				metrics "$tmp/rescue.csv" 2>/dev/null >"$tmp/rescue.row"
+				[ -s "$out" ] || echo "$(head -n 1 "$tmp/cases.csv"),d0_m,tm_s,hr_1ps,amax_mps2,warned,$(head -n 1 "$tmp/rescue.row")" >"$out"
+				echo "$(sed -n "${n}p" "$tmp/cases.csv"),,,,,,$(tail -n 1 "$tmp/rescue.row")" >>"$out"
 				rc=1
 			fi
 			echo "$(sed -n "${n}p" "$tmp/cases.csv"),$rc,${m//,/;}" >>"$failed"

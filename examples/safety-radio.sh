@@ -17,8 +17,8 @@
 # from seed 1's stream the fallback's cost: the follower's brake instant,
 # its stop's duration (to |v| < 0.05 m/s) and length, and the gap when
 # it stopped.  With DIR: every case's row (DIR/safety-radio-rows.csv),
-# the failed ones, and with gnuplot the smallest gap against the loss
-# (DIR/safety-radio.png).
+# the failed ones, the fallback's costs, and with gnuplot the gap over
+# time in the first case (seed 1) for each loss (DIR/safety-radio.png).
 # Usage: sh examples/safety-radio.sh [DIR]
 #        SEEDS=5, LOSSES="0.1 0.2 0.5 1 2 5", CASES="tanh:couple:90
 #        exp:couple:55 tanh:decouple:30 exp:decouple:30 tanh:decouple:120
@@ -50,11 +50,19 @@ for c in $cases; do
 	    shape="$shape" process="$proc" seed=1.."$seeds"
 	# seed 1's stream: the fallback's brake and the follower's stop
 	gapref --shape "$shape" --process "$proc" --quiet >"$tmp/ref.csv"
-	for w in $wins; do
-		[ "$w" != none ] || continue
+	for w in ${wins:+none} $wins; do
+		[ "$w" != none ] || [ -z "${first:-}" ] || continue
+		lo=(--radio-loss "$w")
+		[ "$w" != none ] || lo=()
 		# shellcheck disable=SC2086
-		trainsim --quiet $opts --radio-loss "$w" "$tmp/ref.csv" >"$tmp/s.csv" 2>"$tmp/err" ||
+		trainsim --quiet $opts "${lo[@]}" "$tmp/ref.csv" >"$tmp/s.csv" 2>"$tmp/err" ||
 			{ grep -v '^trainsim: \(leader\|follower\) brake\|radio' "$tmp/err" >&2 || :; }
+		# the first case's gap and follower speed, for the chart
+		[ -n "${first:-}" ] || awk -F, -v t="$t" '
+			NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
+			$1 >= t - 10 && $1 <= t + 30 && NR % 10 == 2 { print $1 "," $c["gap_m"] "," $c["follower_v_mps"] }' \
+			"$tmp/s.csv" >"$tmp/first-${w//:/-}.dat"
+		[ "$w" != none ] || continue
 		tb=$(sed -n 's/^trainsim: follower brake at \([0-9.]*\) s.*/\1/p' "$tmp/err")
 		awk -F, -v OFS=, -v p="$shape,$proc,$t" -v w="$w" -v tb="$tb" '
 			NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
@@ -72,6 +80,7 @@ for c in $cases; do
 				    done ? sprintf("%.4g", g) : ""
 			}' "$tmp/s.csv" >>"$tmp/cost.csv"
 	done
+	[ -n "${first:-}" ] || first="$shape $proc, the loss from $t s"
 done
 echo "shape,process,loss_from_s,loss_s,cases,min_gap_m,contacts,max_contact_speed_kmh,impacts_runs,couplings,mean_coupling_or_decoupling_s,mean_comfort_jerk_mps3,mean_comfort_jerk_10s_mps3,rescued,failed"
 awk -F, '
@@ -117,19 +126,19 @@ cp "$tmp/cost.csv" "$dir/safety-radio-cost.csv"
 . "$(dirname "$0")/plot-common.sh"
 no_gnuplot safety-radio.sh && exit 0
 plot=""
-for c in $cases; do
-	IFS=: read -r shape proc t <<<"$c"
-	awk -F, -v s="$shape" -v p="$proc" -v t="$t" '$1 == s && $2 == p && $3 == t && $4 > 0 { print $4 "," $6 }' \
-	    "$tmp/summary.csv" >"$tmp/$shape-$proc-$t.dat"
-	plot="$plot\"$tmp/$shape-$proc-$t.dat\" using 1:2 with linespoints title \"$shape $proc, loss from $t s\", "
+for f in "$tmp"/first-*.dat; do
+	w=${f#"$tmp"/first-}; w=${w%.dat}
+	if [ "$w" = none ]; then title="no loss"
+	else title=$(awk -v w="$w" 'BEGIN { split(w, a, "-"); printf "%.6g s lost", a[2] - a[1] }'); fi
+	plot="$plot\"$f\" using 1:2 with lines title \"$title\", "
 done
 {
 	png_terminal 800 500 "$dir/safety-radio.png"
 	cat <<GP
-set title "Radio loss: the smallest gap over $seeds seeds (coupling: before it; decoupling: after it)"
-set xlabel "loss, s"
-set ylabel "smallest gap, m"
-set logscale x
+set title "Radio loss, seed 1: $first (the follower's emergency fallback)"
+set xlabel "time, s"
+set ylabel "gap, m (to 40 m)"
+set yrange [0:40]
 plot ${plot%, }
 GP
 } | "$gp"

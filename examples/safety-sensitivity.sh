@@ -18,7 +18,8 @@
 # (DIR/safety-sensitivity.png).
 # Usage: sh examples/safety-sensitivity.sh [DIR]
 #        SEEDS=3, REACTIONS="0.2 0.4 0.8 1.2", DELAYS="0.045 0.1 0.125 0.2",
-#        TANH_BRAKES="80 85 90 95 100", EXP_BRAKES="45 50 55 60 65";
+#        TANH_BRAKES="80 85 90 95 100", EXP_BRAKES="45 50 55 60 65",
+#        DURATION=180 s (the runs' length: the last brake plus the stop);
 #        extra trainsim options in $TRAINSIM_OPTS; JOBS=n for dcsweep -j
 [ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@"    # sh x.sh too: pipefail
 set -euo pipefail
@@ -34,7 +35,7 @@ trap 'rm -rf "$tmp"' EXIT
 for shape in tanh exp; do
 	if [ "$shape" = tanh ]; then brakes=${TANH_BRAKES:-80 85 90 95 100}
 	else brakes=${EXP_BRAKES:-45 50 55 60 65}; fi
-	common="shape=$shape process=couple rg=-0.005 post=150 duration=180 seed=1..$seeds"
+	common="shape=$shape process=couple rg=-0.005 post=150 duration=${DURATION:-180} seed=1..$seeds"
 	# shellcheck disable=SC2086
 	sweep_each "$tmp/all.csv" "$tmp/failed.csv" leader-brake "$brakes" $common \
 	    reaction-time="${reactions// /,}" delay-mean=0.045 radio-timeout=0.2
@@ -93,6 +94,8 @@ done
 	cat <<GP
 set multiplot layout 1,2 title "Largest contact speed after a leader emergency brake near the approach's fastest closing ($seeds seeds)"
 set ylabel "largest contact speed, km/h"
+set yrange [0:*]
+set key bottom right
 set xlabel "follower's reaction time, s (delay 0.045 s)"
 plot "$tmp/tanh-r.dat" using 1:2 with linespoints title "tanh", \
      "$tmp/exp-r.dat" using 1:2 with linespoints title "exp", \

@@ -12,7 +12,8 @@
 # DIR/safety.png: the contact speed against the brake instant.
 # Usage: sh examples/safety.sh [DIR]
 #        SHAPES="tanh exp", STEP=10 s, BRAKES="30 40" (instead of the
-#        steps); extra trainsim options in $TRAINSIM_OPTS
+#        steps); extra trainsim options in $TRAINSIM_OPTS, gapref's in
+#        $GAPREF_OPTS (--max-rate-kmh 3: a slower approach)
 [ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@"    # sh x.sh too: pipefail
 set -euo pipefail
 . "$(dirname "$0")/paths-common.sh"
@@ -26,15 +27,16 @@ run() {	# run REF TRAINSIM-OPTION...: the stream
 }
 echo "shape,brake_t_s,gap_at_brake_m,closing_speed_at_brake_mps,min_gap_m,contact,contact_speed_kmh,max_end_coupler_force_N,trainsim_status"
 for shape in ${SHAPES:-tanh exp}; do
-	gapref --shape "$shape" --process couple --post 150 --quiet >"$tmp/ref.csv"
+	# shellcheck disable=SC2086
+	gapref --shape "$shape" --process couple --post 150 --quiet ${GAPREF_OPTS:-} >"$tmp/ref.csv"
 	if [ -n "${BRAKES:-}" ]; then
 		brakes=$BRAKES
 	else
-		run "$tmp/ref.csv" --duration 180 >"$tmp/s.csv"
+		run "$tmp/ref.csv" >"$tmp/s.csv"	# to the reference's end
 		tc=$(metrics "$tmp/s.csv" | awk -F, '
 			NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
 			{ print $c["coupling_time_s"] }')
-		[ -n "$tc" ] || { echo "safety.sh: $shape: no coupling within 180 s" >&2; exit 1; }
+		[ -n "$tc" ] || { echo "safety.sh: $shape: no coupling within the reference" >&2; exit 1; }
 		brakes=$(awk -v s="$step" -v e="$tc" 'BEGIN { for (t = 30; t < e; t += s) print t }')
 	fi
 	for t in $brakes; do
@@ -77,7 +79,7 @@ done
 {
 	png_terminal 800 500 "$dir/safety.png"
 	cat <<GP
-set title "Leader emergency brake during the approach (RG at CI -5 mm, seed 1)"
+set title "Leader emergency brake during the approach (RG at CI -5 mm, seed 1${GAPREF_OPTS:+, gapref $GAPREF_OPTS})"
 set xlabel "leader's brake instant, s"
 set ylabel "contact speed, km/h (0: no contact)"
 plot $plot 5 with lines dashtype 2 title "coupler limit 5 km/h"

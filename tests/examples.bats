@@ -74,9 +74,10 @@ setup() {
 	assert_line --index 0 "speed_kmh,d0_m,d0_rounded_m,d0_ws1_m,de1_de2_m,min_gap_at_d0_m,gap_lost_m,contact_from_m,safe_from_m,min_gap_at_safe_m,runs,failed_after_contact"
 	[ "${#lines[@]}" -eq 2 ]
 	IFS=, read -r v d0 d0r d0n de g0 lost lo hi ghi n f <<<"${lines[1]}"
-	# d0calc's numbers at 80 km/h (man d0calc: 33.13 m, 34 rounded;
-	# --ws 1: 25.49 m)
-	[ "$v" = 80 ] && [ "$d0r" = 34 ]
+	# d0calc's own numbers at 80 km/h (man d0calc: 33.13 m, 34 rounded;
+	# with --ws 1 measured 25.4866 m), to the script's 4 decimals
+	[ "$v" = 80 ]
+	[ "$d0r" = 34 ]
 	assert_close "$d0" 33.1325 0 1e-4
 	assert_close "$d0n" 25.4866 0 1e-4
 	# From [0, 34] halved to at most 4 m: 4 runs after the one from d0.
