@@ -84,13 +84,13 @@ for c in $cases; do
 done
 echo "shape,process,loss_from_s,loss_s,cases,min_gap_m,contacts,max_contact_speed_kmh,impacts_runs,couplings,mean_coupling_or_decoupling_s,mean_comfort_jerk_mps3,mean_comfort_jerk_10s_mps3,rescued,failed"
 awk -F, '
-	FNR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; file++; next }
+	FNR == 1 { delete c; for (k = 1; k <= NF; k++) c[$k] = k; next }
 	{
 		w = $c["radio-loss"]
 		if (w == "") { t = ""; l = 0 } else { split(w, a, ":"); t = a[1]; l = a[2] - a[1] }
 		g = $c["shape"] "," $c["process"] "," t "," sprintf("%.6g", l)
 	}
-	file == 2 { if ($c["rescued"] == 1) rs[g]++; else nf[g]++; if (!(g in n)) { order[++ng] = g; n[g] = 0 } next }
+	FILENAME == failed { if ($c["rescued"] == 1) rs[g]++; else nf[g]++; if (!(g in n)) { order[++ng] = g; n[g] = 0 } next }
 	{
 		if (!(g in n)) order[++ng] = g
 		n[g]++
@@ -115,7 +115,7 @@ awk -F, '
 			    n[g] ? sprintf("%.4g", sj[g] / n[g]) : "",
 			    nj10[g] ? sprintf("%.4g", sj10[g] / nj10[g]) : "", rs[g], nf[g]
 		}
-	}' "$tmp/all.csv" "$tmp/failed.csv" | tee "$tmp/summary.csv"
+	}' failed="$tmp/failed.csv" "$tmp/all.csv" "$tmp/failed.csv" | tee "$tmp/summary.csv"
 echo
 cat "$tmp/cost.csv"
 [ -n "$dir" ] || exit 0

@@ -52,9 +52,9 @@ for shape in tanh exp; do
 done
 echo "shape,reaction_time_s,delay_mean_s,cases,contacts,over_5kmh,max_contact_speed_kmh,at_brake_s,at_seed,mean_seed_max_kmh,min_gap_no_contact_m,rescued,failed"
 awk -F, '
-	FNR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; file++; next }
+	FNR == 1 { delete c; for (k = 1; k <= NF; k++) c[$k] = k; next }
 	{ g = $c["shape"] "," $c["reaction-time"] "," $c["delay-mean"] }
-	file == 2 { if ($c["rescued"] == 1) rs[g]++; else nf[g]++; if (!(g in n)) { order[++ng] = g; n[g] = 0 } next }
+	FILENAME == failed { if ($c["rescued"] == 1) rs[g]++; else nf[g]++; if (!(g in n)) { order[++ng] = g; n[g] = 0 } next }
 	{
 		if (!(g in n)) order[++ng] = g
 		n[g]++
@@ -76,7 +76,7 @@ awk -F, '
 			    best[g] == "" ? "" : sprintf("%.4g", best[g]), bt[g], bs[g],
 			    m ? sprintf("%.4g", t / m) : "", ming[g] == "" ? "" : sprintf("%.4g", ming[g]), rs[g], nf[g]
 		}
-	}' "$tmp/all.csv" "$tmp/failed.csv" | tee "$tmp/summary.csv"
+	}' failed="$tmp/failed.csv" "$tmp/all.csv" "$tmp/failed.csv" | tee "$tmp/summary.csv"
 [ -n "$dir" ] || exit 0
 mkdir -p "$dir"
 cp "$tmp/all.csv" "$dir/safety-sensitivity-rows.csv"

@@ -105,6 +105,27 @@ setup() {
 	    run -2 sh "$TOP/examples/safety-sensitivity.sh"
 }
 
+@test "examples/safety-common.sh: a case that fails after its contact is run again and summarised up to there, counted as rescued (lumped, a trainsim that fails after the run)" {
+	mkdir fake
+	for t in d0calc gapref metrics dcsweep; do ln -s "$BIN/$t" fake/$t; done
+	# the real trainsim, then exit 1 after a run with a brake, as the 2D
+	# model does after an impact; --help and --version (dcsweep's checks)
+	# pass through
+	printf '#!/bin/sh\n"%s/trainsim" "$@" || exit\ncase " $* " in *" --help "* | *" --version "*) exit 0 ;; *" --leader-brake "*) echo "trainsim: t = 99 s: a failed check" >&2; exit 1 ;; esac\n' "$BIN" >fake/trainsim
+	chmod +x fake/trainsim
+	DYNCOUPLE_BIN=$PWD/fake SEEDS=1 TANH_BRAKES=90 EXP_BRAKES=55 REACTIONS=0.4 DELAYS=0.045 \
+	    TRAINSIM_OPTS="--model lumped" run -0 --separate-stderr bash "$TOP/examples/safety-sensitivity.sh"
+	# every case failed in dcsweep and was rescued with its contact (the
+	# same speeds as the real runs: 6.756 and 6.733 km/h, measured)
+	[ "${lines[1]}" = "tanh,0.4,0.045,1,1,1,6.756,90,1,6.756,,1,0" ]
+	[ "${lines[2]}" = "exp,0.4,0.045,1,1,1,6.733,55,1,6.733,,1,0" ]
+	# braked before the approach closes (no contact): failed, left out
+	DYNCOUPLE_BIN=$PWD/fake SEEDS=1 TANH_BRAKES=40 EXP_BRAKES=30 REACTIONS=0.4 DELAYS=0.045 \
+	    TRAINSIM_OPTS="--model lumped" run -0 --separate-stderr bash "$TOP/examples/safety-sensitivity.sh"
+	[ "${lines[1]}" = "tanh,0.4,0.045,0,0,0,,,,,,0,1" ]
+	[ "${lines[2]}" = "exp,0.4,0.045,0,0,0,,,,,,0,1" ]
+}
+
 @test "examples/safety-radio.sh: a 2 s loss where the approach closes fastest trips the fallback: no contact, no coupling, the run to its end (lumped, seed 1)" {
 	SEEDS=1 LOSSES=2 CASES=tanh:couple:90 TRAINSIM_OPTS="--model lumped" \
 	    run -0 --separate-stderr bash "$TOP/examples/safety-radio.sh"
