@@ -484,10 +484,12 @@ cmp_str(const void *a, const void *b)
 	return strcmp(*(const char *const *)a, *(const char *const *)b);
 }
 
-/* Runs "tool --opt v[i] ... --version" for the values from *I on. */
+/* Runs "tool --opt v[i] ... --version" for the values from *I on, at
+ * most MAX of them. */
 static int
 check_batch(const struct sweep_cases *cs, int t, const char *opt,
-    const char **v, size_t nv, size_t *i, char *msg, size_t msglen)
+    const char **v, size_t nv, size_t *i, size_t max, char *msg,
+    size_t msglen)
 {
 	char line[CSVIO_ERRLEN];
 	struct strlist l = { 0 };
@@ -495,7 +497,7 @@ check_batch(const struct sweep_cases *cs, int t, const char *opt,
 	int st, rc = SWEEP_OK;
 
 	strlist_add(&l, sweep_tool_name[t]);
-	for (; *i < nv && l.n < ARGS_PER_CHECK; (*i)++) {
+	for (; *i < nv && l.n < 2 * max + 1; (*i)++) {
 		if (*i > 0 && strcmp(v[*i], v[*i - 1]) == 0)
 			continue;
 		strlist_add(&l, opt);
@@ -533,9 +535,26 @@ check_column(const struct sweep_cases *cs, int c, const char **v, char *msg,
 			v[nv++] = cs->t.val[r][c];
 	qsort(v, nv, sizeof(*v), cmp_str);
 	snprintf(opt, sizeof(opt), "--%s", cs->col[c].opt);
-	for (t = 0; t < SWEEP_NTOOLS && rc == SWEEP_OK; t++)
-		for (i = 0; (cs->col[c].tools & (1 << t)) && i < nv && rc == SWEEP_OK; )
-			rc = check_batch(cs, t, opt, v, nv, &i, msg, msglen);
+	/* Many values a call; a refused batch again one value a call, for
+	 * an option a tool takes once a run (--leader-brake): then a value
+	 * is refused only on its own. */
+	for (t = 0; t < SWEEP_NTOOLS && rc == SWEEP_OK; t++) {
+		if (!(cs->col[c].tools & (1 << t)))
+			continue;
+		for (i = 0; i < nv && rc == SWEEP_OK; ) {
+			size_t from = i, end;
+
+			rc = check_batch(cs, t, opt, v, nv, &i, ARGS_PER_CHECK / 2,
+			    msg, msglen);
+			if (rc == SWEEP_OK)
+				continue;
+			end = i;
+			i = from;
+			rc = SWEEP_OK;
+			while (i < end && rc == SWEEP_OK)
+				rc = check_batch(cs, t, opt, v, nv, &i, 1, msg, msglen);
+		}
+	}
 	return rc;
 }
 

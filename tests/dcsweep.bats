@@ -291,6 +291,22 @@ sub_synopsis() { "$BIN/dcsweep" "$1" --help | sed '/^$/,$d; s/^usage: //' | tr -
 	assert_output --partial "dcsweep: $T/missing.csv: "
 }
 
+@test "dcsweep: a column of an option trainsim takes once a run (leader-brake): each value checked on its own, a bad one named at its row" {
+	# trainsim refuses --leader-brake twice in one run; the batch check
+	# of a column's values falls back to one value a call.
+	"$BIN/dcsweep" grid shape=tanh process=couple model=lumped duration=45 \
+	    leader-brake=40,41:service >"$T/c.csv"
+	run -0 --separate-stderr "$BIN/dcsweep" -j 1 "$T/c.csv"
+	[ "${#lines[@]}" -eq 3 ]
+	# each row's brake reached its run: metrics' leader_brake_time_s
+	b=$(echo "$output" | awk -F, 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == "leader_brake_time_s") c = k; next }
+	    { printf "%s=%s ", $5, $c }')
+	[ "$b" = "40=40 41:service=41 " ]
+	printf 'shape,process,leader-brake\ntanh,couple,40\ntanh,couple,50\ntanh,couple,40:slow\n' >"$T/b.csv"
+	run -1 "$BIN/dcsweep" "$T/b.csv"
+	assert_output "dcsweep: $T/b.csv:4: leader-brake: unknown brake level (emergency, service or service:F): '40:slow'"
+}
+
 @test "dcsweep: a flag column and a tool.option column reach their tools" {
 	"$BIN/dcsweep" grid shape=exp process=decouple no-irregularity=1 trainsim.dt=0.001 \
 	    duration=31 track="$TRACK" >"$T/c.csv"
