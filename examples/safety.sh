@@ -58,7 +58,9 @@ for shape in ${SHAPES:-tanh exp}; do
 			NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
 			$1 >= t - 1e-9 { printf "%s,%.6g\n", $c["gap_m"], -$c["gap_rate_mps"]; exit }' "$tmp/s.csv")
 		[ -n "$at" ] || at=,	# the run ended before the brake
-		metrics "$tmp/s.csv" | awk -F, -v p="$shape,$t,$at" -v rc="$rc" '
+		# metrics' warnings name the case, not the temporary stream
+		metrics <"$tmp/s.csv" 2> >(sed "s/<stdin>/$shape braked at $t s/" >&2) |
+		    awk -F, -v p="$shape,$t,$at" -v rc="$rc" '
 			NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
 			{
 				v = $c["contact_speed_kmh"]
