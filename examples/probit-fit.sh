@@ -6,9 +6,12 @@
 # leaves a share P is mu + sigma*Q^-1(P) (3.09 sigma: 1e-3).
 #
 # Input: dcsweep summary's CSV (columns shape, process, rg in m, and the
-# probability column's n and gt0 counts, default impacts; COL=NAME for another).
+# probability column's n and gt0 counts, default impacts; COL=NAME for
+# another).  BY=COLUMN,... fits each group of those columns apart too
+# (BY=its-std: one fit a shape, process and sensor std).
 # Output: shape,process,points,n,mu_mm,mu_lo_mm,mu_hi_mm,sigma_mm,
-# sigma_lo_mm,sigma_hi_mm,loglik; the intervals are the profile
+# sigma_lo_mm,sigma_hi_mm,loglik, and with BY a last column by
+# (COLUMN=value ..., space-separated); the intervals are the profile
 # likelihood's 95 % (log-likelihood 1.92 below its maximum, chi-square
 # with one degree of freedom), from a grid (a step below 0.5 % of each
 # interval's width).
@@ -19,7 +22,7 @@
 #
 # Usage: sh examples/probit-fit.sh [summary.csv]   (default: standard input)
 set -eu
-exec awk -v col="${COL:-impacts}" '
+exec awk -v col="${COL:-impacts}" -v by="${BY:-}" '
 # erfc(x), fractional error below 1.2e-7 (Chebyshev fit, W. H. Press et
 # al., Numerical Recipes, erfcc).
 function erfc(x,    z, t, r, i, a) {
@@ -94,11 +97,20 @@ NR == 1 {
 		bad = 1
 		exit 1
 	}
+	nby = by == "" ? 0 : split(by, bycol, ",")
+	for (i = 1; i <= nby; i++)
+		if (!(bycol[i] in c)) {
+			print "probit-fit.sh: BY: no column " bycol[i] > "/dev/stderr"
+			bad = 1
+			exit 1
+		}
 	next
 }
 
 {
 	g = ("shape" in c ? $c["shape"] : "") "," ("process" in c ? $c["process"] : "")
+	for (i = 1; i <= nby; i++)
+		g = g SUBSEP bycol[i] "=" $c[bycol[i]]
 	if (!(g in np)) {
 		np[g] = 0
 		order[++ngroups] = g
@@ -113,7 +125,7 @@ NR == 1 {
 END {
 	if (bad)
 		exit 1
-	print "shape,process,points,n,mu_mm,mu_lo_mm,mu_hi_mm,sigma_mm,sigma_lo_mm,sigma_hi_mm,loglik"
+	print "shape,process,points,n,mu_mm,mu_lo_mm,mu_hi_mm,sigma_mm,sigma_lo_mm,sigma_hi_mm,loglik" (nby ? ",by" : "")
 	for (o = 1; o <= ngroups; o++) {
 		g = order[o]
 		xmin = xmax = x[g, 1]
@@ -135,9 +147,13 @@ END {
 			s0 = slo / ds^0.2; s1 = shi * ds^0.2
 			grid(g, m0, m1, s0, s1)
 		}
-		printf "%s,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.2f\n", g, np[g],
+		split(g, gv, SUBSEP)
+		b = ""
+		for (i = 1; i <= nby; i++)
+			b = b (i > 1 ? " " : "") gv[i + 1]
+		printf "%s,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.2f%s\n", gv[1], np[g],
 		    tot[g], bm * 1e3, mlo * 1e3, mhi * 1e3, bs * 1e3, slo * 1e3,
-		    shi * 1e3, best
+		    shi * 1e3, best, nby ? "," b : ""
 	}
 }
 ' "$@"

@@ -3,8 +3,8 @@
 # touch the leader again after a decoupling release, against RG@DI, the
 # inter-train sensor's error and the track; how long a coupling takes,
 # how fast the faces meet and how often it does not couple, against
-# RG@CI; the offsets to recommend.  Every number of the doc comes from
-# this script's output.
+# RG@CI; the comfort jerk of both; the offsets to recommend.  Every
+# number of the doc comes from this script's output.
 #
 # Usage: sh examples/robustness.sh [OUT [PART...]]
 #   OUT   directory for the cases, the rows, the summaries and the charts
@@ -13,23 +13,29 @@
 #         so the same command continues a study and, once every part is
 #         done, only prints the tables and draws the charts.
 #   PART  rgdi sensor rgci track track-far rgdi-more sensor-more
-#         rgci-more rgci-sensor rgci-sensor-more check (default: all, in
-#         that order:
-#         the most wanted first, so a study cut short has those)
+#         rgci-more rgci-sensor rgci-sensor-more check comfort cruise
+#         (default: all, in that order: the most wanted first, so a
+#         study cut short has those)
 # Output: the tables (markdown) on standard output, the charts as
 # OUT/robustness-*.png (CHARTS=dir puts them there instead), each part's
 # cost in OUT/PART-cost.txt.
 # Environment: JOBS (dcsweep -j, default 2), NICE (niceness, default 19);
 #   seeds a point: SEEDS sets them all (SEEDS=2 is a smoke test of a few
 #   minutes), or RGDI_SEEDS (200), SENSOR_SEEDS, TRACK_SEEDS, RGCI_SEEDS
-#   (100 each), MORE_SEEDS (400, the *-more parts), CHECK_SEEDS (20);
-#   the offsets in m (dcsweep grid lists): RGDI_GRID (0:0.001:0.008),
-#   SENSOR_GRID (0:0.001:0.004), TRACK_GRID (0:0.001:0.005), RGCI_GRID
-#   (0, -1, -2, -5, -10 mm); SENSORS (0,0.005,0.0125), TRACK_CLASSES (5).
+#   (100 each), MORE_SEEDS (400, the *-more parts), CHECK_SEEDS and
+#   COMFORT_SEEDS (20 each);
+#   the offsets in m (dcsweep grid lists): RGDI_GRID (0-8 mm in 1 mm
+#   steps, 10, 15, 20 mm), SENSOR_GRID (0:0.001:0.004), TRACK_GRID
+#   (0:0.001:0.005), RGCI_GRID (0, -1, -2, -5, -10, -15, -20 mm);
+#   SENSORS (0,0.005,0.0125), TRACK_CLASSES (5); COMFORT_HZ, the comfort
+#   jerk's cutoffs the comfort and cruise parts compare (0.5,1,2);
+#   COMFORT_LIMIT, the bound on the 10 s comfort jerk of the windows
+#   (0.9 m/s^3, the article's comfort limit).
 #
 # Parts (the default disturbances unless said; seeds 1..N):
-#   rgdi         decoupling, tanh and exp, RG@DI 0..8 mm in 1 mm steps
-#   rgci         coupling, tanh and exp, RG@CI 0 to -10 mm
+#   rgdi         decoupling, tanh and exp, RG@DI 0..8 mm in 1 mm steps,
+#                10, 15 and 20 mm
+#   rgci         coupling, tanh and exp, RG@CI 0 to -20 mm
 #   sensor       exp decoupling, RG@DI 0..4 mm, inter-train sensor std 0,
 #                5, 12.5 mm (25 mm, the default, is rgdi's)
 #   track        exp decoupling, RG@DI 0..5 mm: a smooth track and FRA
@@ -44,6 +50,14 @@
 #   check        the run lengths: CHECK_SEEDS seeds (1001..) at RG@DI 0,
 #                2, 4 mm run to the study's length and to a longer one on
 #                the same track
+#   comfort      decoupling, tanh and exp, RG@DI 0, 4, 8 mm, the comfort
+#                jerk at each COMFORT_HZ: one run without noise
+#                (--no-noise, seed 1) and COMFORT_SEEDS seeds with the
+#                default disturbances
+#   cruise       the ride vibration alone: trainsim --train coupled, 60 s
+#                at 80 km/h, the default disturbances, COMFORT_SEEDS
+#                seeds, metrics' whole-run comfort jerk at each COMFORT_HZ
+#                (a loop, not dcsweep: no reference)
 # A failure is a decoupling run with impacts > 0 (metrics: a contact
 # after the faces were 1 mm apart or 0.5 s after the release), or a
 # coupling run without a coupling_time_s (not coupled within 10 s of the
@@ -61,7 +75,7 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 PATH="${DYNCOUPLE_BIN:-$top/bin}:$PATH"
 out=${1:-robustness-out}
 [ $# -gt 0 ] && shift
-allparts="rgdi sensor rgci track track-far rgdi-more sensor-more rgci-more rgci-sensor rgci-sensor-more check"
+allparts="rgdi sensor rgci track track-far rgdi-more sensor-more rgci-more rgci-sensor rgci-sensor-more check comfort cruise"
 parts=${*:-$allparts}
 jobs=${JOBS:-2}
 nice=${NICE:-19}
@@ -73,10 +87,13 @@ n_track=${SEEDS:-${TRACK_SEEDS:-100}}
 n_rgci=${SEEDS:-${RGCI_SEEDS:-100}}
 n_more=${SEEDS:-${MORE_SEEDS:-400}}
 n_check=${SEEDS:-${CHECK_SEEDS:-20}}
-rgdi_grid=${RGDI_GRID:-0:0.001:0.008}
+n_comfort=${SEEDS:-${COMFORT_SEEDS:-20}}
+comfort_hz=${COMFORT_HZ:-0.5,1,2}
+comfort_limit=${COMFORT_LIMIT:-0.9}
+rgdi_grid=${RGDI_GRID:-0,0.001,0.002,0.003,0.004,0.005,0.006,0.007,0.008,0.01,0.015,0.02}
 sensor_grid=${SENSOR_GRID:-0:0.001:0.004}
 track_grid=${TRACK_GRID:-0:0.001:0.005}
-rgci_grid=${RGCI_GRID:-0,-0.001,-0.002,-0.005,-0.01}
+rgci_grid=${RGCI_GRID:-0,-0.001,-0.002,-0.005,-0.01,-0.015,-0.02}
 sensors=${SENSORS:-0,0.005,0.0125}
 classes=$(echo "${TRACK_CLASSES:-5}" | sed 's/\([0-9]\)/irregularity.fra_class=\1/g')
 
@@ -111,6 +128,32 @@ cases_check() {
 	echo "shape,process,duration,rg,seed"
 	body shape=exp process=decouple duration=60,110 rg=0,0.002,0.004 seed=1001.."$last"
 	body shape=tanh process=decouple duration=90,117 rg=0,0.002,0.004 seed=1001.."$last"
+}
+cases_comfort() {
+	echo "shape,process,duration,no-noise,comfort-hz,rg,seed"
+	for sd in tanh:90 exp:60; do
+		body shape="${sd%:*}" process=decouple duration="${sd#*:}" no-noise=1 \
+		    comfort-hz="$comfort_hz" rg=0,0.004,0.008 seed=1
+		body shape="${sd%:*}" process=decouple duration="${sd#*:}" no-noise=0 \
+		    comfort-hz="$comfort_hz" rg=0,0.004,0.008 seed=1.."$n_comfort"
+	done
+}
+# cruise: the latched trains alone, one metrics row a seed and cutoff
+# (comfort-hz and seed first, so that dcsweep summary groups them).
+run_cruise() {
+	tmp=$out/cruise.d
+	mkdir -p "$tmp"
+	first=1
+	for s in $(seq 1 "$n_comfort"); do
+		[ -s "$tmp/$s.csv" ] || nice -n "$nice" trainsim --train coupled --duration 60 \
+		    --seed "$s" --quiet >"$tmp/$s.tmp" && mv "$tmp/$s.tmp" "$tmp/$s.csv"
+		for h in $(echo "$comfort_hz" | tr , ' '); do
+			metrics --comfort-hz "$h" "$tmp/$s.csv" |
+			    awk -v h="$h" -v s="$s" -v f="$first" \
+				'NR == 1 { if (f == 1) print "comfort-hz,seed," $0; next } { print h "," s "," $0 }'
+			first=0
+		done
+	done
 }
 # X-more: MORE_SEEDS further seeds at the first offset of each group
 # (the grid runs from the risky end to the safe one) from which on
@@ -174,10 +217,10 @@ summarise() {
 	case "$1" in
 	rgci*)
 		dcsweep summary -p not_coupled \
-		    -c coupling_time_s,contact_speed_kmh,max_end_coupler_force_10s_N,max_jerk_10s_mps3,not_coupled \
+		    -c coupling_time_s,contact_speed_kmh,max_end_coupler_force_10s_N,max_end_coupler_force_N,max_comfort_jerk_10s_mps3,max_jerk_10s_mps3,not_coupled \
 		    "$2" >"$3" ;;
 	*)
-		dcsweep summary -c impacts,max_impact_force_N,release_contacts,max_release_contact_force_N,contact_force_N,decoupling_time_s \
+		dcsweep summary -c impacts,max_impact_force_N,release_contacts,max_release_contact_force_N,contact_force_N,decoupling_time_s,max_comfort_jerk_10s_mps3 \
 		    "$2" >"$3.a"
 		dcsweep summary -p release_contacts -c release_contacts "$2" | cols_of - release_contacts_gt0 \
 		    release_contacts_p release_contacts_p_lo95 release_contacts_p_hi95 >"$3.b"
@@ -198,9 +241,18 @@ cols_of() {
 		{ s = ""; for (i = 1; i <= n; i++) s = s (i > 1 ? "," : "") $c[i]; print s }' "$f"
 }
 
+# cost PART: the part's cases, wall and CPU from its GNU time lines.
+cost() {
+	awk -v p="$1" -v n="$(($(wc -l <"$out/$1-cases.csv") - 1))" \
+	    '$1 ~ /^[0-9.]+$/ { w += $1; c += $2 + $3; r++ }
+	    END { printf "%s: %d cases, wall %.0f s, cpu %.0f s (%.3f s a case), %d run(s)\n",
+		p, n, w, c, c / n, r }' "$out/$1-time.txt"
+}
+
 for p in $parts; do
 	case "$p" in
-	rgdi|sensor|track|rgci|rgci-sensor|check) gen="cases_$(echo "$p" | tr - _)" ;;
+	rgdi|sensor|track|rgci|rgci-sensor|check|comfort) gen="cases_$(echo "$p" | tr - _)" ;;
+	cruise) gen="" ;;
 	track-far) gen="cases_far track $n_track" ;;
 	rgdi-more) gen="cases_more rgdi $((n_rgdi + 1))" ;;
 	sensor-more) gen="cases_more sensor $((n_sensor + 1))" ;;
@@ -213,6 +265,15 @@ for p in $parts; do
 	esac
 	if [ -s "$out/$p.csv" ]; then
 		echo "robustness.sh: $p: done before ($out/$p.csv)" >&2
+	elif [ "$p" = cruise ]; then
+		echo "robustness.sh: cruise: $n_comfort seeds, $(date -u +%H:%M:%S) UTC" >&2
+		{ echo seed; seq 1 "$n_comfort"; } >"$out/cruise-cases.csv"
+		/usr/bin/time -a -f '%e %U %S' -o "$out/cruise-time.txt" bash -c \
+		    "$(declare -f run_cruise); out='$out' n_comfort=$n_comfort comfort_hz='$comfort_hz' nice=$nice run_cruise" \
+		    >"$out/cruise.csv.tmp"
+		mv "$out/cruise.csv.tmp" "$out/cruise.csv"
+		cost "$p" >"$out/$p-cost.txt"
+		cat "$out/$p-cost.txt" >&2
 	else
 		[ -s "$out/$p-cases.csv" ] || $gen >"$out/$p-cases.csv"
 		if [ "$(wc -l <"$out/$p-cases.csv")" -gt 1 ]; then
@@ -223,10 +284,7 @@ for p in $parts; do
 			    nice -n "$nice" dcsweep -j "$jobs" -r "$out/$p.d" "$out/$p-cases.csv" \
 			    >"$out/$p.csv.tmp"
 			mv "$out/$p.csv.tmp" "$out/$p.csv"
-			awk -v p="$p" -v n="$(($(wc -l <"$out/$p-cases.csv") - 1))" \
-			    '$1 ~ /^[0-9.]+$/ { w += $1; c += $2 + $3; r++ }
-			    END { printf "%s: %d cases, wall %.0f s, cpu %.0f s (%.3f s a case), %d run(s)\n",
-				p, n, w, c, c / n, r }' "$out/$p-time.txt" >"$out/$p-cost.txt"
+			cost "$p" >"$out/$p-cost.txt"
 		else
 			head -n 1 "$out/$p-cases.csv" >"$out/$p.csv"
 			echo "$p: 0 cases" >"$out/$p-cost.txt"
@@ -234,7 +292,7 @@ for p in $parts; do
 		cat "$out/$p-cost.txt" >&2
 	fi
 	case "$p" in
-	check|*-more|*-far) ;;
+	check|comfort|cruise|*-more|*-far) ;;
 	*) # the base summary (this part's own rows) chooses the -more points
 	   rows "$p" base >"$out/$p-base-rows.csv.tmp"
 	   summarise "$p" "$out/$p-base-rows.csv.tmp" "$out/$p-base-summary.csv"
@@ -248,6 +306,10 @@ for p in rgdi sensor track rgci rgci-sensor; do
 	rows "$p" >"$out/$p-rows.csv"
 	summarise "$p" "$out/$p-rows.csv" "$out/$p-summary.csv"
 done
+[ -s "$out/comfort.csv" ] && dcsweep summary -c max_comfort_jerk_10s_mps3,max_comfort_jerk_mps3 \
+    "$out/comfort.csv" >"$out/comfort-summary.csv"
+[ -s "$out/cruise.csv" ] && dcsweep summary -c max_comfort_jerk_mps3 -p max_comfort_jerk_mps3 \
+    "$out/cruise.csv" >"$out/cruise-summary.csv"
 
 # ---- tables (markdown) ----
 
@@ -265,13 +327,14 @@ mm='function mm(x) { return sprintf("%g", x * 1000) }'
 if [ -s "$out/rgdi-summary.csv" ]; then
 	echo "### P(impact after the release) against RG@DI, default disturbances"
 	echo
-	echo "| shape | RG@DI mm | P(impact): k/n = p (95 % Wilson) | P(release contact) | P(F > 1 kN) | F p95 (N) | largest F (N) |"
-	echo "|---|---|---|---|---|---|---|"
-	table rgdi "$pfmt $mm"'{ printf "| %s | %s | %s | %.3f (%.3f-%.3f) | %.3f (%.3f-%.3f) | %.0f | %.0f |\n",
-	    $1, mm($2), pr($4, $3, $5, $6, $7), $8, $9, $10, $11, $12, $13, $14, $15 }' \
+	echo "| shape | RG@DI mm | P(impact): k/n = p (95 % Wilson) | P(release contact) | P(F > 1 kN) | F p95 (N) | largest F (N) | comfort jerk 10 s p50 / p95 / max (m/s^3) |"
+	echo "|---|---|---|---|---|---|---|---|"
+	table rgdi "$pfmt $mm"'{ printf "| %s | %s | %s | %.3f (%.3f-%.3f) | %.3f (%.3f-%.3f) | %.0f | %.0f | %.3f / %.3f / %.3f |\n",
+	    $1, mm($2), pr($4, $3, $5, $6, $7), $8, $9, $10, $11, $12, $13, $14, $15, $16, $17, $18 }' \
 	    shape rg runs impacts_gt0 impacts_p impacts_p_lo95 impacts_p_hi95 \
 	    release_contacts_p release_contacts_p_lo95 release_contacts_p_hi95 \
-	    force_gt_1kN_p force_gt_1kN_p_lo95 force_gt_1kN_p_hi95 contact_force_N_p95 contact_force_N_max
+	    force_gt_1kN_p force_gt_1kN_p_lo95 force_gt_1kN_p_hi95 contact_force_N_p95 contact_force_N_max \
+	    max_comfort_jerk_10s_mps3_p50 max_comfort_jerk_10s_mps3_p95 max_comfort_jerk_10s_mps3_max
 	echo
 fi
 if [ -s "$out/sensor-summary.csv" ]; then
@@ -304,14 +367,15 @@ for p in rgci rgci-sensor; do
 		g=its-std
 	fi
 	echo
-	echo "| $([ "$g" = shape ] && echo shape || echo "sensor std mm") | RG@CI mm | P(not coupled 10 s after the reference): k/n = p (95 % Wilson) | time p50 / p95 of the coupled (s) | contact speed p50 / p95 / max (km/h) | coupler force 10 s p95 (kN) |"
-	echo "|---|---|---|---|---|---|"
+	echo "| $([ "$g" = shape ] && echo shape || echo "sensor std mm") | RG@CI mm | P(not coupled 10 s after the reference): k/n = p (95 % Wilson) | time p50 / p95 of the coupled (s) | contact speed p50 / p95 / max (km/h) | coupler force 10 s p95 / max (kN) | comfort jerk 10 s p95 / max (m/s^3) |"
+	echo "|---|---|---|---|---|---|---|"
 	table "$p" "$pfmt $mm"'{ g = $1 ~ /^[0-9.]+$/ ? mm($1) : $1
-	    printf "| %s | %s | %s | %.2f / %.2f | %.3f / %.3f / %.3f | %.2f |\n", g, mm($2),
-	    pr($4, $3, $5, $6, $7), $8, $9, $10, $11, $12, $13 / 1000 }' \
+	    printf "| %s | %s | %s | %.2f / %.2f | %.3f / %.3f / %.3f | %.2f / %.2f | %.3f / %.3f |\n", g, mm($2),
+	    pr($4, $3, $5, $6, $7), $8, $9, $10, $11, $12, $13 / 1000, $14 / 1000, $15, $16 }' \
 	    "$g" rg runs not_coupled_gt0 not_coupled_p not_coupled_p_lo95 not_coupled_p_hi95 \
 	    coupling_time_s_p50 coupling_time_s_p95 contact_speed_kmh_p50 contact_speed_kmh_p95 \
-	    contact_speed_kmh_max max_end_coupler_force_10s_N_p95
+	    contact_speed_kmh_max max_end_coupler_force_10s_N_p95 max_end_coupler_force_10s_N_max \
+	    max_comfort_jerk_10s_mps3_p95 max_comfort_jerk_10s_mps3_max
 	echo
 done
 
@@ -362,6 +426,73 @@ if [ -s "$out/rgci-summary.csv" ]; then
 	    recommend "$out/rgci-sensor-summary.csv" its-std not_coupled "RG@CI, exp, sensor" m
 	echo
 fi
+if [ -s "$out/comfort-summary.csv" ]; then
+	echo "### The comfort jerk's cutoff: 10 s comfort jerk of a decoupling (m/s^3) against RG@DI, and the cruise alone"
+	echo
+	echo "| shape | disturbances | cutoff Hz | RG@DI 0 mm | 4 mm | 8 mm | cruise alone, 60 s |"
+	echo "|---|---|---|---|---|---|---|"
+	{ [ -s "$out/cruise-summary.csv" ] && cols_of "$out/cruise-summary.csv" comfort-hz \
+	    max_comfort_jerk_mps3_p50 max_comfort_jerk_mps3_max | tail -n +2 | sed 's/^/cruise,/'
+	  cols_of "$out/comfort-summary.csv" shape no-noise comfort-hz rg runs \
+	    max_comfort_jerk_10s_mps3_p50 max_comfort_jerk_10s_mps3_max | tail -n +2; } |
+	    awk -F, '$1 == "cruise" { cr[$2 + 0] = sprintf("%.3f (%.3f)", $3, $4); next }
+		{ k = $1 "," $2 "," $3; if (!(k in seen)) { seen[k] = 1; order[++m] = k }
+		  v[k, $4 + 0] = $5 == 1 ? sprintf("%.3f", $6) : sprintf("%.3f (%.3f)", $6, $7) }
+		END { for (i = 1; i <= m; i++) { split(order[i], f, ",")
+			printf "| %s | %s | %s | %s | %s | %s | %s |\n", f[1],
+			    f[2] == 1 ? "none (--no-noise)" : "default, p50 (max)", f[3],
+			    v[order[i], 0], v[order[i], 0.004], v[order[i], 0.008],
+			    f[2] == 1 ? "" : ((f[3] + 0) in cr ? cr[f[3] + 0] : "") } }'
+	echo
+fi
+# windows FILE: a row a shape, the offsets of the grid where every
+# bound holds: P (its upper Wilson end) <= 5 % and <= 1 %, and the comfort
+# jerk, the contact speed and the force (largest of the runs) below their limits.
+windows() {
+	cols_of "$1" shape rg runs "$2_gt0" "$2_p_hi95" max_comfort_jerk_10s_mps3_max ${3:-} | tail -n +2 |
+	    awk -F, -v lim="$comfort_limit" -v kind="$2" '
+		{ if (!($1 in seen)) { seen[$1] = 1; order[++m] = $1 }
+		  i = ++n[$1]; rg[$1, i] = $2 * 1000; hi[$1, i] = $5; j[$1, i] = $6
+		  ok[$1, i] = $6 <= lim && (NF < 7 || ($7 < 5 && $8 < 10000))
+		  if ($6 > jmax[$1] + 0) jmax[$1] = $6 }
+		function win(g, b,   i, lo, hi2, s) {
+			s = ""
+			for (i = 1; i <= n[g]; i++) if (hi[g, i] <= b && ok[g, i]) s = s (s == "" ? "" : ", ") rg[g, i]
+			return s == "" ? "none of the grid" : s " mm"
+		}
+		END { for (i = 1; i <= m; i++) { g = order[i]
+			printf "| %s | %s | %s | %.3f |\n", g, win(g, 0.05), win(g, 0.01), jmax[g] } }'
+}
+if [ -s "$out/rgdi-summary.csv" ]; then
+	echo "### The acceptable RG@DI: P(impact) by the upper Wilson end, and the 10 s comfort jerk of every run <= $comfort_limit m/s^3"
+	echo
+	echo "| shape | offsets with P(impact) <= 5 % | offsets with P(impact) <= 1 % | largest comfort jerk of the part (m/s^3) |"
+	echo "|---|---|---|---|"
+	windows "$out/rgdi-summary.csv" impacts
+	echo
+fi
+if [ -s "$out/rgci-summary.csv" ]; then
+	echo "### The acceptable RG@CI: P(not coupled) by the upper Wilson end, every run's contact speed < 5 km/h, coupler force within 10 s < 10 kN and 10 s comfort jerk <= $comfort_limit m/s^3"
+	echo
+	echo "| shape | offsets with P(not coupled) <= 5 % | offsets with P(not coupled) <= 1 % | largest comfort jerk of the part (m/s^3) |"
+	echo "|---|---|---|---|"
+	windows "$out/rgci-summary.csv" not_coupled "contact_speed_kmh_max max_end_coupler_force_10s_N_max"
+	echo
+fi
+if [ -s "$out/rgdi-summary.csv" ]; then
+	echo "### Probit fits P(impact) = Q((RG@DI - mu)/sigma) (examples/probit-fit.sh, 95 % profile-likelihood intervals)"
+	echo
+	echo "| group | points | runs | mu mm (95 %) | sigma mm (95 %) | mu + 3.09 sigma mm |"
+	echo "|---|---|---|---|---|---|"
+	{ sh "$top/examples/probit-fit.sh" "$out/rgdi-summary.csv" | tail -n +2 | sed 's/$/,sensor 25 mm/'
+	  [ -s "$out/sensor-summary.csv" ] && BY=its-std sh "$top/examples/probit-fit.sh" "$out/sensor-summary.csv" | tail -n +2
+	  [ -s "$out/track-summary.csv" ] && BY=no-irregularity,set sh "$top/examples/probit-fit.sh" "$out/track-summary.csv" | tail -n +2
+	  true; } |
+	    awk -F, '{ b = $12; sub(/its-std=/, "sensor ", b); if (b ~ /^sensor [0-9.]+$/) b = "sensor " substr(b, 8) * 1000 " mm"
+		sub(/no-irregularity=1 set=.*/, "smooth track", b); sub(/no-irregularity=0 set=irregularity.fra_class=/, "FRA class ", b)
+		printf "| %s, %s | %d | %d | %.2f (%.2f-%.2f) | %.2f (%.2f-%.2f) | %.1f |\n", $1, b, $3, $4, $5, $6, $7, $8, $9, $10, $5 + 3.09 * $8 }'
+	echo
+fi
 if [ -s "$out/check.csv" ]; then
 	echo "### Run-length check"
 	echo
@@ -403,14 +534,15 @@ dat() {
 if [ -s "$out/rgdi-summary.csv" ]; then
 	for s in tanh exp; do
 		dat rgdi "\$1 == \"$s\" { \$2 *= 1000; print }" shape rg impacts_p impacts_p_lo95 \
-		    impacts_p_hi95 release_contacts_p force_gt_1kN_p contact_force_N_p95 contact_force_N_max |
+		    impacts_p_hi95 release_contacts_p force_gt_1kN_p contact_force_N_p95 contact_force_N_max \
+		    max_comfort_jerk_10s_mps3_p50 max_comfort_jerk_10s_mps3_p95 max_comfort_jerk_10s_mps3_max |
 		    cut -d' ' -f2- >"$out/rgdi-$s.dat"
 	done
 	gnuplot <<-EOF
-	set terminal pngcairo size 1000,420 font ",10" noenhanced
+	set terminal pngcairo size 1500,420 font ",10" noenhanced
 	set output "$charts/robustness-rgdi.png"
-	set multiplot layout 1,2
-	set xlabel "RG@DI (mm)"; set grid; set xrange [-0.3:8.3]
+	set multiplot layout 1,3
+	set xlabel "RG@DI (mm)"; set grid; set xrange [-0.3:*]
 	set title "Impact after the release (95 % Wilson interval)"
 	set ylabel "P(impact)"; set yrange [0:1]; set key top right
 	plot "$out/rgdi-tanh.dat" u 1:2:3:4 w yerrorlines t "tanh", \
@@ -427,6 +559,12 @@ if [ -s "$out/rgdi-summary.csv" ]; then
 	     "$out/rgdi-exp.dat" u 1:8 axes x1y2 w lp lc 2 dt 2 pt 7 t "exp: largest F", \
 	     "$out/rgdi-tanh.dat" u 1:7 axes x1y2 w lp lc 1 dt 3 pt 1 t "tanh: F p95", \
 	     "$out/rgdi-exp.dat" u 1:7 axes x1y2 w lp lc 2 dt 3 pt 1 t "exp: F p95"
+	unset y2tics; unset y2label; set ytics mirror
+	set title "Comfort jerk within 10 s of the release (${comfort_limit} m/s^3: the comfort limit)"
+	set ylabel "m/s^3"; set logscale y; set yrange [0.005:2]; set key bottom right
+	plot "$out/rgdi-tanh.dat" u 1:9 w lp lc 1 t "tanh p50", "$out/rgdi-tanh.dat" u 1:11 w lp lc 1 dt 2 t "tanh max", \
+	     "$out/rgdi-exp.dat" u 1:9 w lp lc 2 t "exp p50", "$out/rgdi-exp.dat" u 1:11 w lp lc 2 dt 2 t "exp max", \
+	     $comfort_limit w l dt 2 lc rgb "gray" t "comfort limit"
 	unset multiplot
 	EOF
 fi
@@ -478,19 +616,23 @@ if [ -s "$out/rgci-summary.csv" ]; then
 	for s in tanh exp; do
 		dat rgci "\$1 == \"$s\" { \$2 *= 1000; print }" shape rg coupling_time_s_p50 \
 		    coupling_time_s_p95 contact_speed_kmh_p50 contact_speed_kmh_p95 not_coupled_p \
-		    not_coupled_p_lo95 not_coupled_p_hi95 | cut -d' ' -f2- >"$out/rgci-$s.dat"
+		    not_coupled_p_lo95 not_coupled_p_hi95 max_end_coupler_force_10s_N_p95 \
+		    max_end_coupler_force_10s_N_max contact_speed_kmh_max | cut -d' ' -f2- >"$out/rgci-$s.dat"
 	done
 	gnuplot <<-EOF
-	set terminal pngcairo size 1200,400 font ",10" noenhanced
+	set terminal pngcairo size 1000,760 font ",10" noenhanced
 	set output "$charts/robustness-rgci.png"
-	set multiplot layout 1,3
-	set xlabel "RG@CI (mm)"; set grid; set key top left; set xrange [-10.3:0.3]
+	set multiplot layout 2,2
+	set xlabel "RG@CI (mm)"; set grid; set key top left; set xrange [*:0.3]
 	set title "Coupling time"; set ylabel "s"
 	plot "$out/rgci-tanh.dat" u 1:2 w lp lc 1 t "tanh p50", "$out/rgci-tanh.dat" u 1:3 w lp lc 1 dt 2 t "tanh p95", \
 	     "$out/rgci-exp.dat" u 1:2 w lp lc 2 t "exp p50", "$out/rgci-exp.dat" u 1:3 w lp lc 2 dt 2 t "exp p95"
 	set title "Relative speed at the first contact"; set ylabel "km/h"
-	plot "$out/rgci-tanh.dat" u 1:4 w lp lc 1 t "tanh p50", "$out/rgci-tanh.dat" u 1:5 w lp lc 1 dt 2 t "tanh p95", \
-	     "$out/rgci-exp.dat" u 1:4 w lp lc 2 t "exp p50", "$out/rgci-exp.dat" u 1:5 w lp lc 2 dt 2 t "exp p95"
+	plot "$out/rgci-tanh.dat" u 1:4 w lp lc 1 t "tanh p50", "$out/rgci-tanh.dat" u 1:11 w lp lc 1 dt 2 t "tanh max", \
+	     "$out/rgci-exp.dat" u 1:4 w lp lc 2 t "exp p50", "$out/rgci-exp.dat" u 1:11 w lp lc 2 dt 2 t "exp max"
+	set title "End coupler force within 10 s of the coupling"; set ylabel "kN"
+	plot "$out/rgci-tanh.dat" u 1:(\$9/1000) w lp lc 1 t "tanh p95", "$out/rgci-tanh.dat" u 1:(\$10/1000) w lp lc 1 dt 2 t "tanh max", \
+	     "$out/rgci-exp.dat" u 1:(\$9/1000) w lp lc 2 t "exp p95", "$out/rgci-exp.dat" u 1:(\$10/1000) w lp lc 2 dt 2 t "exp max"
 	set title "Not coupled 10 s after the reference (95 % Wilson)"; set ylabel "P(not coupled)"
 	set yrange [0:1]; set key top right
 	plot "$out/rgci-tanh.dat" u 1:6:7:8 w yerrorlines lc 1 t "tanh", \

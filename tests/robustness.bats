@@ -34,6 +34,20 @@ setup() {
 	[ "$(head -c 4 "$O/robustness-rgci.png" | od -An -tx1 | tr -d ' \n')" = 89504e47 ]
 }
 
+@test "robustness.sh: the comfort and cruise parts print the cutoff table, no-noise jerk rising with RG@DI" {
+	O="$BATS_TEST_TMPDIR/o"
+	COMFORT_HZ=0.5 run -0 --separate-stderr bash "$TOP/examples/robustness.sh" "$O" comfort cruise
+	[[ "$stderr" == *"comfort: 12 cases"* ]]
+	# The no-noise exponential decoupling at 0.5 Hz, RG@DI 0, 4, 8 mm:
+	# 0.048, 0.050, 0.061 m/s^3 (doc/robustness.md, the cutoff table);
+	# allowed 0.005 m/s^3, and rising from 0 to 8 mm.
+	row=$(echo "$output" | grep '^| exp | none (--no-noise) | 0.5 |')
+	awk -F'|' '{ a = $5 + 0; b = $6 + 0; c = $7 + 0
+		exit !(a > 0.043 && a < 0.053 && b > 0.045 && b < 0.055 && c > 0.056 && c < 0.066 && c > a) }' <<<"$row"
+	# The cruise's column is filled on the rows with the disturbances.
+	assert_line --regexp '^\| tanh \| default, p50 \(max\) \| 0\.5 \| .* \| [0-9.]+ \([0-9.]+\) \|$'
+}
+
 @test "robustness.sh: an unknown part is a usage error" {
 	run -2 bash "$TOP/examples/robustness.sh" "$BATS_TEST_TMPDIR/o" nosuch
 	assert_output "robustness.sh: unknown part 'nosuch'"
@@ -52,6 +66,16 @@ setup() {
 	assert_close "$(echo "$output" | csv_col sigma_mm)" 1.00018 0 0.002
 	[ "$(echo "$output" | csv_col n)" = 20000 ]
 	awk -F, 'NR == 2 { exit !($6 < $5 && $5 < $7 && $9 < $8 && $8 < $10) }' <<<"$output"
+	# BY: one fit a group of that column, named in the last field.
+	printf 'shape,process,its-std,rg,impacts_n,impacts_gt0\nexp,decouple,0,0.002,10000,5000\nexp,decouple,0,0.003,10000,1587\nexp,decouple,0.005,0.002,10000,5000\nexp,decouple,0.005,0.004,10000,1587\n' >"$BATS_TEST_TMPDIR/by.csv"
+	BY=its-std run -0 sh "$TOP/examples/probit-fit.sh" "$BATS_TEST_TMPDIR/by.csv"
+	[ "${#lines[@]}" -eq 3 ]
+	[ "$(echo "${lines[0]}" | awk -F, '{ print $NF }')" = by ]
+	[ "$(echo "${lines[2]}" | awk -F, '{ print $NF }')" = its-std=0.005 ]
+	# 1587/10000 at 4 mm: sigma (4 - 2)/1.00018 mm; allowed 0.004 mm.
+	assert_close "$(echo "${lines[2]}" | awk -F, '{ print $8 }')" 1.99964 0 0.004
+	BY=nosuch run -1 sh "$TOP/examples/probit-fit.sh" "$BATS_TEST_TMPDIR/by.csv"
+	assert_output "probit-fit.sh: BY: no column nosuch"
 	printf 'shape,rg\nexp,1\n' >"$BATS_TEST_TMPDIR/bad.csv"
 	run -1 sh "$TOP/examples/probit-fit.sh" "$BATS_TEST_TMPDIR/bad.csv"
 	assert_output "probit-fit.sh: need the columns rg, impacts_n, impacts_gt0"
