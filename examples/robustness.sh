@@ -21,8 +21,8 @@
 # cost in OUT/PART-cost.txt.
 # Environment: JOBS (dcsweep -j, default 2), NICE (niceness, default 19);
 #   seeds a point: SEEDS sets them all (SEEDS=2 is a smoke test of a few
-#   minutes), or RGDI_SEEDS (200), SENSOR_SEEDS, TRACK_SEEDS, RGCI_SEEDS
-#   (100 each), MORE_SEEDS (400, the *-more parts), CHECK_SEEDS and
+#   minutes), or RGDI_SEEDS (100), SENSOR_SEEDS, TRACK_SEEDS, RGCI_SEEDS
+#   (50 each), MORE_SEEDS (400, the *-more parts), CHECK_SEEDS and
 #   COMFORT_SEEDS (20 each);
 #   the offsets in m (dcsweep grid lists): RGDI_GRID (0-8 mm in 1 mm
 #   steps, 10, 15, 20 mm), SENSOR_GRID (0:0.001:0.004), TRACK_GRID
@@ -81,10 +81,10 @@ jobs=${JOBS:-2}
 nice=${NICE:-19}
 charts=${CHARTS:-$out}
 mkdir -p "$out" "$charts"
-n_rgdi=${SEEDS:-${RGDI_SEEDS:-200}}
-n_sensor=${SEEDS:-${SENSOR_SEEDS:-100}}
-n_track=${SEEDS:-${TRACK_SEEDS:-100}}
-n_rgci=${SEEDS:-${RGCI_SEEDS:-100}}
+n_rgdi=${SEEDS:-${RGDI_SEEDS:-100}}
+n_sensor=${SEEDS:-${SENSOR_SEEDS:-50}}
+n_track=${SEEDS:-${TRACK_SEEDS:-50}}
+n_rgci=${SEEDS:-${RGCI_SEEDS:-50}}
 n_more=${SEEDS:-${MORE_SEEDS:-400}}
 n_check=${SEEDS:-${CHECK_SEEDS:-20}}
 n_comfort=${SEEDS:-${COMFORT_SEEDS:-20}}
@@ -163,7 +163,7 @@ run_cruise() {
 cases_far() {
 	head -n 1 "$out/$1-cases.csv"
 	awk -F, -v n="$2" '
-		NR == 1 { for (k = 1; k <= NF; k++) { if ($k == "runs") nc = k - 1
+		NR == 1 { for (k = 1; k <= NF; k++) { if (($k == "runs" || $k == "d0_m") && !nc) nc = k - 1
 			if ($k ~ /_gt0$/ && !f) f = k; if ($k == "rg") r = k }; next }
 		{ key = ""; for (k = 1; k <= nc; k++) if (k != r) key = key "," $k
 		  if (!(key in last)) order[++m] = key; last[key] = $0; bad[key] = $f > 0 }
@@ -178,7 +178,7 @@ cases_more() {
 	base=$1 first=$2
 	head -n 1 "$out/$base-cases.csv"
 	awk -F, -v first="$first" -v n="$n_more" '
-		NR == 1 { for (k = 1; k <= NF; k++) { if ($k == "runs") nc = k - 1
+		NR == 1 { for (k = 1; k <= NF; k++) { if (($k == "runs" || $k == "d0_m") && !nc) nc = k - 1
 			if ($k ~ /_gt0$/ && !f) f = k; if ($k == "rg") r = k }; next }
 		{ key = ""; for (k = 1; k <= nc; k++) if (k != r) key = key "," $k
 		  if (!(key in cand)) order[++m] = key
@@ -445,20 +445,27 @@ if [ -s "$out/comfort-summary.csv" ]; then
 			    f[2] == 1 ? "" : ((f[3] + 0) in cr ? cr[f[3] + 0] : "") } }'
 	echo
 fi
-# windows FILE: a row a shape, the offsets of the grid where every
-# bound holds: P (its upper Wilson end) <= 5 % and <= 1 %, and the comfort
-# jerk, the contact speed and the force (largest of the runs) below their limits.
+# windows FILE PROB [COLUMNS]: a row a shape, the window of offsets where
+# every bound holds: from the recommendation's offset (recommend, at 5 %
+# and at 1 %) on, as long as the largest 10 s comfort jerk of the runs is
+# <= COMFORT_LIMIT and (COLUMNS: the largest contact speed and force)
+# below 5 km/h and 10 kN.
 windows() {
 	cols_of "$1" shape rg runs "$2_gt0" "$2_p_hi95" max_comfort_jerk_10s_mps3_max ${3:-} | tail -n +2 |
-	    awk -F, -v lim="$comfort_limit" -v kind="$2" '
+	    awk -F, -v lim="$comfort_limit" '
 		{ if (!($1 in seen)) { seen[$1] = 1; order[++m] = $1 }
-		  i = ++n[$1]; rg[$1, i] = $2 * 1000; hi[$1, i] = $5; j[$1, i] = $6
+		  i = ++n[$1]; rg[$1, i] = $2 * 1000; runs[$1, i] = $3; k[$1, i] = $4; hi[$1, i] = $5
 		  ok[$1, i] = $6 <= lim && (NF < 7 || ($7 < 5 && $8 < 10000))
 		  if ($6 > jmax[$1] + 0) jmax[$1] = $6 }
-		function win(g, b,   i, lo, hi2, s) {
-			s = ""
-			for (i = 1; i <= n[g]; i++) if (hi[g, i] <= b && ok[g, i]) s = s (s == "" ? "" : ", ") rg[g, i]
-			return s == "" ? "none of the grid" : s " mm"
+		function win(g, b,   i, i2, j, e) {
+			j = 0
+			for (i = 1; i <= n[g] && !j; i++) if (hi[g, i] <= b) {
+				j = i
+				for (i2 = i + 1; i2 <= n[g]; i2++) if (k[g, i2] > b * runs[g, i2]) j = 0
+			}
+			if (!j || !ok[g, j]) return "none of the grid"
+			for (e = j; e < n[g] && ok[g, e + 1]; e++) ;
+			return sprintf("%g to %g mm%s", rg[g, j], rg[g, e], e == n[g] ? " (the end of the grid)" : "")
 		}
 		END { for (i = 1; i <= m; i++) { g = order[i]
 			printf "| %s | %s | %s | %.3f |\n", g, win(g, 0.05), win(g, 0.01), jmax[g] } }'
@@ -466,7 +473,7 @@ windows() {
 if [ -s "$out/rgdi-summary.csv" ]; then
 	echo "### The acceptable RG@DI: P(impact) by the upper Wilson end, and the 10 s comfort jerk of every run <= $comfort_limit m/s^3"
 	echo
-	echo "| shape | offsets with P(impact) <= 5 % | offsets with P(impact) <= 1 % | largest comfort jerk of the part (m/s^3) |"
+	echo "| shape | window, P(impact) <= 5 % | window, P(impact) <= 1 % | largest comfort jerk of the part (m/s^3) |"
 	echo "|---|---|---|---|"
 	windows "$out/rgdi-summary.csv" impacts
 	echo
@@ -474,7 +481,7 @@ fi
 if [ -s "$out/rgci-summary.csv" ]; then
 	echo "### The acceptable RG@CI: P(not coupled) by the upper Wilson end, every run's contact speed < 5 km/h, coupler force within 10 s < 10 kN and 10 s comfort jerk <= $comfort_limit m/s^3"
 	echo
-	echo "| shape | offsets with P(not coupled) <= 5 % | offsets with P(not coupled) <= 1 % | largest comfort jerk of the part (m/s^3) |"
+	echo "| shape | window, P(not coupled) <= 5 % | window, P(not coupled) <= 1 % | largest comfort jerk of the part (m/s^3) |"
 	echo "|---|---|---|---|"
 	windows "$out/rgci-summary.csv" not_coupled "contact_speed_kmh_max max_end_coupler_force_10s_N_max"
 	echo
