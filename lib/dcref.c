@@ -178,3 +178,53 @@ dcref_eval(struct dcref *r, double t, double out[4])
 	out[3] = (1 - s) * r->jerk_mps3[k] + s * r->jerk_mps3[k + 1];
 	return 0;
 }
+
+/* The instant in [T0, T1] where the reference's gap is GAP_M, its
+ * samples' gaps on either side of it (dcref_time_at_gap). */
+static double
+bisect_gap(struct dcref *r, double gap_m, double t0, double t1)
+{
+	double out[4], below0, tm;
+	int i;
+
+	(void)dcref_eval(r, t0, out);
+	below0 = out[0] < gap_m;
+	for (i = 0; i < 60 && t1 - t0 > 1e-9; i++) {
+		tm = 0.5 * (t0 + t1);
+		(void)dcref_eval(r, tm, out);
+		if ((out[0] < gap_m) == below0)
+			t0 = tm;
+		else
+			t1 = tm;
+	}
+	return 0.5 * (t0 + t1);
+}
+
+double
+dcref_time_at_gap(struct dcref *r, double gap_m, double near_t_s)
+{
+	double best_dt = INFINITY, best_e = INFINITY, best_et = INFINITY;
+	double t_clamp = r->t_s[0];
+	long k, kc = -1;
+
+	for (k = 0; k < r->n; k++) {
+		double a = r->gap_m[k] - gap_m, e = fabs(a);
+		double dt = fabs(r->t_s[k] - near_t_s);
+
+		if (e < best_e || (e == best_e && dt < best_et)) {
+			best_e = e;
+			best_et = dt;
+			t_clamp = r->t_s[k];
+		}
+		if (k + 1 < r->n && a * (r->gap_m[k + 1] - gap_m) <= 0) {
+			dt = fabs(0.5 * (r->t_s[k] + r->t_s[k + 1]) - near_t_s);
+			if (dt < best_dt) {
+				best_dt = dt;
+				kc = k;
+			}
+		}
+	}
+	if (kc < 0)
+		return t_clamp;
+	return bisect_gap(r, gap_m, r->t_s[kc], r->t_s[kc + 1]);
+}

@@ -54,4 +54,14 @@ int dcref_transition(const struct dcref *r, double t_s);
  */
 int dcref_eval(struct dcref *r, double t_s, double out[4]);
 
+/*
+ * The instant within the reference whose gap is GAP_M: of the sample
+ * intervals the gap crosses, the one nearest NEAR_T_S, the instant found
+ * in it by bisection on dcref_eval; when no interval crosses (GAP_M
+ * beyond the reference's largest or smallest gap), the sample whose gap
+ * is nearest GAP_M (the end value held), of several the one nearest
+ * NEAR_T_S.  The reference has at least two rows (dcref_read).
+ */
+double dcref_time_at_gap(struct dcref *r, double gap_m, double near_t_s);
+
 #endif

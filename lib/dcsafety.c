@@ -33,7 +33,7 @@ dcsafety_init(struct dcsafety *s, const struct events *e,
 		s->m_eff_kg[tr->train_of[i]] += 1.0 / tr->inv_m_eff[i];
 	s->max_traction_N = tr->nmotor[1] * tr->tb[PARAMS_MOTOR].traction_fmax_N;
 	s->t_known_s = s->t_fallback_s = s->t_apply_s = NAN;
-	s->t_follower_brake_s = NAN;
+	s->t_follower_brake_s = s->t_resume_s = NAN;
 	return 0;
 }
 
@@ -131,11 +131,15 @@ dcsafety_follower(struct dcsafety *s, const struct comms *c, double t_s,
 		s->t_known_s = t_s;
 		schedule(s, &d, t_s + s->ev.reaction_time_s);
 	}
-	if (!latched && isnan(s->t_fallback_s) &&
+	if (!latched && !s->fallback &&
 	    link_age_s(c, t_s) > s->ev.radio_timeout_s) {
-		struct brakes_demand d = { BRAKES_EMERGENCY, 0.0 };
+		/* the fallback: the full service brake, releasable */
+		struct brakes_demand d = { BRAKES_SERVICE, 1.0 };
 
-		s->t_fallback_s = t_s;
+		s->fallback = 1;
+		s->n_fallback++;
+		if (isnan(s->t_fallback_s))
+			s->t_fallback_s = t_s;
 		schedule(s, &d, t_s + s->ev.reaction_time_s);
 	}
 	if (s->t_apply_s <= t_s + 1e-9) {
@@ -149,6 +153,29 @@ dcsafety_follower(struct dcsafety *s, const struct comms *c, double t_s,
 		return 1;
 	}
 	return 0;
+}
+
+int
+dcsafety_resume(struct dcsafety *s, const struct comms *c, double t_s,
+    int latched)
+{
+	int was_due;
+
+	if (!s->active || latched || !s->fallback || !isnan(s->t_known_s) ||
+	    !c->have_latest || c->latest.brake_level != BRAKES_NONE ||
+	    link_age_s(c, t_s) > s->ev.radio_timeout_s)
+		return 0;
+	was_due = s->t_apply_s <= t_s + 1e-9;
+	s->fallback = 0;
+	s->follower.level = BRAKES_NONE;
+	s->follower.fraction = 0.0;
+	s->t_apply_s = NAN;
+	s->sim->train.fb_u_N[1] = 0.0;
+	if (!was_due)
+		return 0;
+	s->n_resume++;
+	s->t_resume_s = t_s;
+	return 1;
 }
 
 int

@@ -64,9 +64,12 @@ struct dcsafety {
 	int leader_braking;
 	struct brakes_demand follower;  /* the follower's brake once due */
 	double t_known_s;               /* brake message received (NAN: not yet) */
-	double t_fallback_s;            /* the timeout expired (NAN: never) */
+	double t_fallback_s;            /* the first timeout expired (NAN: never) */
 	double t_apply_s;               /* the follower's brake starts (NAN) */
 	double t_follower_brake_s;      /* its first braking control instant (NAN) */
+	int fallback;                   /* a fallback episode is on */
+	int n_fallback, n_resume;       /* episodes tripped, released */
+	double t_resume_s;              /* the last release (NAN: none) */
 };
 
 /* Activates S for events E, the model's brake parameters P and SIM
@@ -94,6 +97,18 @@ void dcsafety_extrapolate(const struct dcsafety *s, const struct comms *c,
  */
 int dcsafety_follower(struct dcsafety *s, const struct comms *c, double t_s,
     int latched, double v_mps, double *cmd_N);
+
+/*
+ * The resume at T_S (a control instant, before dcsafety_follower): 1 when
+ * the fallback's brake, on, is released now (a fresh message without a
+ * brake level, no brake message known, LATCHED 0): the friction target
+ * back to 0, the follower's brake no longer due; the caller hands the
+ * command back to the controller (a bumpless take-over) and re-times
+ * the reference.  A fallback whose brake was not yet due is cancelled
+ * (0: the controller has been in charge all along).
+ */
+int dcsafety_resume(struct dcsafety *s, const struct comms *c, double t_s,
+    int latched);
 
 /*
  * For the output (simtable.h's event columns).  dcsafety_has_event: 1

@@ -137,20 +137,50 @@ dcsim_set_track(struct dcsim *d, const struct track *track,
 	d->follower_half_length_m = follower_half_length_m;
 }
 
+/*
+ * The reference's time for the run's T_S: T_S - the shift, within the
+ * reference once shifted (a decoupling's opening re-timed forward runs
+ * out before the run does: its end is held).
+ */
+static double
+ref_time(const struct dcsim *d, double t_s)
+{
+	double t = t_s - d->ref_shift_s;
+
+	if (d->ref_shift_s != 0.0 && t > d->ref->t_s[d->ref->n - 1])
+		t = d->ref->t_s[d->ref->n - 1];
+	return t;
+}
+
+/*
+ * The resume after the radio fallback at T_S: the shift that puts
+ * reference + rg on the measured gap (dcsim.h), searched near the
+ * reference's present instant.
+ */
+static void
+retime(struct dcsim *d, double t_s)
+{
+	double t_ref = dcref_time_at_gap(d->ref, d->gap_meas_m - d->p.rg_m,
+	    ref_time(d, t_s));
+
+	d->ref_shift_s = t_s - t_ref;
+	d->restart_ctl = 1;
+}
+
 void
 dcsim_view(struct dcsim *d, double t_s, struct dcsim_view *v)
 {
 	double ref[4];
 	int in;
 
-	if (dcref_eval(d->ref, t_s, ref) == 0) {
+	if (dcref_eval(d->ref, ref_time(d, t_s), ref) == 0) {
 		v->gap_ref_m = ref[0];
 		v->gap_target_m = ref[0] + d->p.rg_m;
 	} else
 		v->gap_ref_m = v->gap_target_m = NAN;
 	v->gap_meas_m = d->gap_meas_m;
 	v->gap_est_m = d->ctl.started ? d->ctl.gap_hat_m : NAN;
-	in = dcref_transition(d->ref, t_s);
+	in = dcref_transition(d->ref, ref_time(d, t_s));
 	v->transition = in < 0 ? NAN : in;
 	v->coupled = dcsim_coupled(d);
 }
@@ -288,7 +318,7 @@ leader_message(struct dcsim *d, const struct sim_observation *o)
 static int
 gap_target(struct dcsim *d, double t_s, double shape[4])
 {
-	if (dcref_eval(d->ref, t_s, d->ref_now) != 0) {
+	if (dcref_eval(d->ref, ref_time(d, t_s), d->ref_now) != 0) {
 		snprintf(d->err, sizeof(d->err), "t = %s s: outside the gap "
 		    "reference [%s, %s] s", numfmt_text(t_s).s,
 		    numfmt_text(d->ref->t_s[0]).s,
@@ -370,6 +400,8 @@ dcsim_follower_command(void *ctx, const struct sim_observation *o)
 	d->gap_meas_m = xl - o->follower_front_x_m +
 	    sensors_gap_error(&d->sensors, o->t_s, o->gap_m);
 	d->last_ctl_t_s = o->t_s;
+	if (dcsafety_resume(&d->safety, &d->comms, o->t_s, dcsim_coupled(d)))
+		retime(d, o->t_s);
 	if (gap_target(d, o->t_s, shape) != 0)
 		return o->follower_command_N;
 	schedule_update(d, o->t_s);

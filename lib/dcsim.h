@@ -26,7 +26,13 @@
  * leader's message carries its brake state, Eq 8's age is capped at the
  * radio timeout, and a brake or the fallback takes the follower's
  * command before step 4 (dcsim_leader_command, a sim hook, brakes the
- * leader).
+ * leader).  When the fallback is released (dcsafety_resume) the
+ * controller takes over again from the applied force and the reference
+ * is re-timed: read at t - s from then on, the shift s chosen so that
+ * reference + rg at the resume instant is the measured gap
+ * (dcref_time_at_gap: a coupling steps back along its approach, a
+ * decoupling's opening forward); a shifted time beyond the reference's
+ * end holds its end.
  * After every integration step (dcsim_after_step) the coupling state
  * machine sees the true gap and the end coupler force; it latches at the
  * first gap <= 0 (coupling), releases at the command time (decoupling),
@@ -118,6 +124,9 @@ struct dcsim {
 	 * step: the observation's car values are used then). */
 	const struct sim *sim;
 	struct dcsafety safety;         /* inactive unless dcsafety_init'd */
+	/* The reference's time shift: it is read at t - ref_shift_s (0 until
+	 * a resume after the radio fallback re-times it, dcsim.c). */
+	double ref_shift_s;
 	int failed;                     /* the reference ran out */
 	char err[256];
 };
