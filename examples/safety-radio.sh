@@ -10,13 +10,16 @@
 # the fallback (seed 1's stream: the follower's brake), the smallest gap
 # (coupling: before it; decoupling: from the decoupling on), the
 # contacts and the largest contact speed, the impacts after a release,
-# the couplings (a fallback ends the approach: the follower stops),
-# the mean coupling or decoupling time and comfort jerk (over the run
-# and within 10 s of the coupling or decoupling), the cases that failed
-# after a contact (rescued, counted) and before one (left out); then
-# from seed 1's stream the fallback's cost: the follower's brake instant,
-# its stop's duration (to |v| < 0.05 m/s) and length, and the gap when
-# it stopped.  With DIR: every case's row (DIR/safety-radio-rows.csv),
+# the couplings (the fallback's service brake is released when messages
+# return and the approach resumes), the mean coupling or decoupling time
+# and comfort jerk (over the run and within 10 s of the coupling or
+# decoupling), the cases that failed after a contact (rescued, counted)
+# and before one (left out); then from seed 1's stream the fallback's
+# cost: the follower's brake instant, the fallback's episodes and
+# releases, the time a follower brake was demanded, the coupling's or
+# decoupling's delay against the run without a loss (extra_s), the
+# contact speed, the comfort jerk over the run and within 10 s of the
+# coupling or decoupling.  With DIR: every case's row (DIR/safety-radio-rows.csv),
 # the failed ones, the fallback's costs, and with gnuplot the gap over
 # time in the first case (seed 1) for each loss (DIR/safety-radio.png).
 # Usage: sh examples/safety-radio.sh [DIR]
@@ -37,21 +40,32 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 : >"$tmp/all.csv"
 : >"$tmp/failed.csv"
-echo "shape,process,loss_from_s,loss_s,fallback_t_s,stop_s,stop_m,gap_at_stop_m" >"$tmp/cost.csv"
+echo "shape,process,loss_from_s,loss_s,fallback_t_s,episodes,released,brake_s,extra_s,contact_speed_kmh,max_comfort_jerk_mps3,max_comfort_jerk_10s_mps3" >"$tmp/cost.csv"
+# cost_col NAME FILE: column NAME of metrics' row in FILE (empty: none)
+cost_col() {
+	awk -F, -v n="$1" 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == n) c = k; next }
+	    c { print $c }' "$2"
+}
+# cost_time PROCESS FILE: the coupling's or the decoupling's time
+cost_time() {
+	if [ "$1" = couple ]; then cost_col coupling_time_s "$2"
+	else cost_col decoupling_time_s "$2"; fi
+}
 for c in $cases; do
 	IFS=: read -r shape proc t <<<"$c"
 	wins=none	# each shape and process once without a loss
 	case " $seen " in *" $shape:$proc "*) wins="" ;; esac
 	seen="$seen $shape:$proc"
+	lw=""
 	for l in $losses; do
-		wins="$wins $t:$(awk -v t="$t" -v l="$l" 'BEGIN { printf "%.6g", t + l }')"
+		lw="$lw $t:$(awk -v t="$t" -v l="$l" 'BEGIN { printf "%.6g", t + l }')"
 	done
-	sweep_each "$tmp/all.csv" "$tmp/failed.csv" radio-loss "$wins" \
+	sweep_each "$tmp/all.csv" "$tmp/failed.csv" radio-loss "$wins$lw" \
 	    shape="$shape" process="$proc" seed=1.."$seeds"
-	# seed 1's stream: the fallback's brake and the follower's stop
+	# seed 1's stream: the fallback's brake and what the loss cost
+	# against the run without it
 	gapref --shape "$shape" --process "$proc" --quiet >"$tmp/ref.csv"
-	for w in ${wins:+none} $wins; do
-		[ "$w" != none ] || [ -z "${first:-}" ] || continue
+	for w in none $lw; do
 		lo=(--radio-loss "$w")
 		[ "$w" != none ] || lo=()
 		# shellcheck disable=SC2086
@@ -62,22 +76,27 @@ for c in $cases; do
 			NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
 			$1 >= t - 10 && $1 <= t + 30 && NR % 10 == 2 { print $1 "," $c["gap_m"] "," $c["follower_v_mps"] }' \
 			"$tmp/s.csv" >"$tmp/first-${w//:/-}.dat"
-		[ "$w" != none ] || continue
+		metrics "$tmp/s.csv" 2>/dev/null >"$tmp/m.csv" || :
+		if [ "$w" = none ]; then
+			t0=$(cost_time "$proc" "$tmp/m.csv")
+			continue
+		fi
 		tb=$(sed -n 's/^trainsim: follower brake at \([0-9.]*\) s.*/\1/p' "$tmp/err")
-		awk -F, -v OFS=, -v p="$shape,$proc,$t" -v w="$w" -v tb="$tb" '
+		n=$(sed -n 's/^trainsim: radio timeout at .*, \([0-9]*\) times, released \([0-9]*\)/\1,\2/p' "$tmp/err")
+		awk -F, -v OFS=, -v p="$shape,$proc,$t" -v w="$w" -v tb="$tb" -v n="${n:-0,0}" \
+		    -v t0="$t0" -v t1="$(cost_time "$proc" "$tmp/m.csv")" \
+		    -v jr="$(cost_col max_comfort_jerk_mps3 "$tmp/m.csv")" \
+		    -v j="$(cost_col max_comfort_jerk_10s_mps3 "$tmp/m.csv")" \
+		    -v cs="$(cost_col contact_speed_kmh "$tmp/m.csv")" '
 			NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
-			tb != "" && $1 >= tb - 1e-9 && x0 == "" { x0 = 1; d = 0; tp = $1; vp = $c["follower_v_mps"] }
-			x0 != "" && !done {
-				v = $c["follower_v_mps"]
-				d += ($1 - tp) * (v + vp) / 2; tp = $1; vp = v
-				if (v < 0.05) { done = 1; ts = $1; g = $c["gap_m"] }
-			}
+			# the time a follower brake was demanded
+			{ if (on) d += $1 - tp; on = $c["follower_brake"] > 0; tp = $1 }
 			END {
 				split(w, a, ":")
-				if (tb == "") { print p, sprintf("%.6g", a[2] - a[1]), "", "", "", ""; exit }
-				printf "%s,%.6g,%s,%s,%s,%s\n", p, a[2] - a[1], tb,
-				    done ? sprintf("%.4g", ts - tb) : "", done ? sprintf("%.4g", d) : "",
-				    done ? sprintf("%.4g", g) : ""
+				printf "%s,%.6g,%s,%s,%s,%s,%s,%s,%s\n", p, a[2] - a[1], tb, n,
+				    tb == "" ? "" : sprintf("%.4g", d),
+				    t0 != "" && t1 != "" ? sprintf("%.4g", t1 - t0) : "", cs == "" ? "" : sprintf("%.3g", cs),
+				    jr == "" ? "" : sprintf("%.4g", jr), j == "" ? "" : sprintf("%.4g", j)
 			}' "$tmp/s.csv" >>"$tmp/cost.csv"
 	done
 	[ -n "${first:-}" ] || first="$shape $proc, the loss from $t s"
@@ -135,7 +154,7 @@ done
 {
 	png_terminal 800 500 "$dir/safety-radio.png"
 	cat <<GP
-set title "Radio loss, seed 1: $first (the follower's emergency fallback)"
+set title "Radio loss, seed 1: $first (the follower's service brake fallback, then the resumed approach)"
 set xlabel "time, s"
 set ylabel "gap, m (to 40 m)"
 set yrange [0:40]

@@ -83,23 +83,134 @@ at() {
 	done
 }
 
-@test "safety: a 2 s radio loss during the approach: the emergency fallback, no contact, and the run goes on to its end, both models" {
+# first_row T NAME VALUE FILE: the time of the first row from T on whose
+# column NAME is VALUE (empty: none).
+first_row() {
+	awk -F, -v t="$1" -v c="$(col "$2" "$4")" -v v="$3" \
+	    'NR > 1 && $1 + 0 >= t - 1e-9 && $c == v { print $1; exit }' "$4"
+}
+
+# metric NAME STREAM: metrics' column NAME for STREAM.
+metric() { "$BIN/metrics" "$2" | csv_col "$1"; }
+
+@test "safety: a 2 s radio loss during the approach: the service brake fallback, released when messages return, no contact, then the trains couple, both models" {
+	# 90 s after the transition instead of 30: the resumed approach starts
+	# again from the 34 m hold (the gap grew beyond it) and couples about
+	# 42 s later than without the loss.
+	"$BIN/gapref" --shape tanh --process couple --post 90 > long.csv 2>/dev/null
 	for m in lumped 2d; do
 		out="$BATS_TEST_TMPDIR/$m.csv"
-		run -0 --separate-stderr "$TS" --model "$m" --rate 10 --radio-loss 40:42 "$REF"
+		run -0 --separate-stderr "$TS" --model "$m" --rate 10 --radio-loss 40:42 long.csv
 		echo "$output" > "$out"
 		echo "$stderr"
 		# The last message before 40 s is 0.2 s old at the 40.2 s control
 		# instant; the brake follows the 0.4 s reaction time later.
-		[[ "$stderr" == *"radio timeout at 40.2 s: the emergency fallback"* ]]
+		[[ "$stderr" == *"radio timeout at 40.2 s: the service brake fallback, 1 times, released 1"* ]]
 		[[ "$stderr" == *"follower brake at 40.6 s"* ]]
 		[[ "$stderr" == *"200 radio messages lost"* ]]
-		g=$(col gap_m "$out")
-		min=$(awk -F, -v c="$g" 'NR > 1 && (m == "" || $c < m) { m = $c } END { print m }' "$out")
-		echo "$m: smallest gap $min m"
+		[[ "$stderr" != *"abandoned"* ]]
+		# The service level (1) from 40.6 s; released once the message
+		# sent at 42 s has arrived (within the delay bound 0.125 s, seen
+		# at the next 0.1 s output row), never demanded again.
+		[ "$(at 40.7 follower_brake "$out")" = 1 ]
+		[ "$(at 42 follower_brake "$out")" = 1 ]
+		tr=$(first_row 41 follower_brake 0 "$out")
+		echo "$m: released by $tr s"
+		assert_close "$tr" 42.1 0 0.1
+		[ -z "$(first_row "$tr" follower_brake 1 "$out")" ]
+		# The service rate 0.9 m/s^2 (brakes.h) at 41.5 s, within 0.1 m/s^2
+		# (the resistance, the build-up's lag: measured 0.88 lumped).
+		assert_close "$(at 41.5 f1_acc_mps2 "$out")" -0.9 0 0.1
+		# No contact during the loss and its recovery: more than 30 m of
+		# gap up to 100 s.
+		min=$(awk -F, -v c="$(col gap_m "$out")" 'NR > 1 && $1 <= 100 && (m == "" || $c < m) { m = $c } END { print m }' "$out")
+		echo "$m: smallest gap to 100 s $min m"
 		[ "$(echo "$min > 30" | bc -l)" -eq 1 ]
-		[ "$(tail -1 "$out" | cut -d, -f1)" = 180 ]
+		# Coupled at the end, the contact far below the coupler's 5 km/h
+		# (measured 0.003 lumped, 0.02 2D): no unplanned contact over it.
+		ct=$(metric coupling_time_s "$out")
+		echo "$m: coupled at $ct s"
+		[ -n "$ct" ]
+		[ "$(tail -1 "$out" | cut -d, -f"$(col coupled "$out")")" = 1 ]
+		awk -v v="$(metric unplanned_contact_speed_kmh "$out")" 'BEGIN { exit !(v < 5) }'
+		[ "$(tail -1 "$out" | cut -d, -f1)" = 240 ]
 	done
+}
+
+@test "safety: a loss shorter than the timeout (0.1 s) trips no fallback: no follower brake, the coupling as without the loss" {
+	run -0 --separate-stderr "$TS" --model lumped --rate 10 "$REF"
+	echo "$output" > plain.csv
+	run -0 --separate-stderr "$TS" --model lumped --rate 10 --radio-loss 90:90.1 "$REF"
+	echo "$output" > lost.csv
+	[[ "$stderr" != *"radio timeout"* ]]
+	[[ "$stderr" == *"10 radio messages lost"* ]]
+	[ -z "$(first_row 0 follower_brake 1 lost.csv)" ]
+	# Eq 8 bridges the 0.1 s: the coupling at the same output row
+	# (0.1 s apart at most), the contact speed as without the loss within
+	# 0.001 km/h (measured 0.0027 both).
+	assert_close "$(metric coupling_time_s lost.csv)" "$(metric coupling_time_s plain.csv)" 0 0.1
+	assert_close "$(metric contact_speed_kmh lost.csv)" "$(metric contact_speed_kmh plain.csv)" 0 0.001
+}
+
+@test "safety: a leader brake during the fallback turns it into the leader's brake to standstill, never released" {
+	run -0 --separate-stderr "$TS" --model lumped --rate 10 --radio-loss 40:42 \
+	    --leader-brake 41:emergency "$REF"
+	echo "$output" > out.csv
+	echo "$stderr"
+	[[ "$stderr" == *"the service brake fallback, 1 times, released 0"* ]]
+	[[ "$stderr" == *"abandoned by the brake event"* ]]
+	# The fallback's service level first; the message sent at 42 s tells
+	# the leader's emergency brake: the follower, braking already, takes
+	# the stronger level as the message arrives (within the 0.125 s delay
+	# bound: by the 42.2 s row), to the end of the run, the follower at
+	# rest (below 0.05 m/s).
+	[ "$(at 41 follower_brake out.csv)" = 1 ]
+	te=$(first_row 41 follower_brake 2 out.csv)
+	assert_close "$te" 42.1 0 0.1
+	[ -z "$(first_row "$te" follower_brake 0 out.csv)" ]
+	[ -z "$(first_row "$te" follower_brake 1 out.csv)" ]
+	awk -v v="$(tail -1 out.csv | cut -d, -f"$(col follower_v_mps out.csv)")" 'BEGIN { exit !(v < 0.05) }'
+}
+
+@test "safety: a 2 s loss where the approach closes fastest (90 s): the resumed approach couples below the coupler's 5 km/h, a few tenths of a second late, both models" {
+	for m in lumped 2d; do
+		run -0 --separate-stderr "$TS" --model "$m" --rate 10 "$REF"
+		echo "$output" > plain.csv
+		run -0 --separate-stderr "$TS" --model "$m" --rate 10 --radio-loss 90:92 "$REF"
+		echo "$output" > lost.csv
+		[[ "$stderr" == *"released 1"* ]]
+		ct=$(metric coupling_time_s lost.csv)
+		c0=$(metric coupling_time_s plain.csv)
+		v=$(metric contact_speed_kmh lost.csv)
+		echo "$m: coupled at $ct s (without the loss $c0 s), at $v km/h"
+		# the coupler's 5 km/h (doc/controller.md section 17); later than
+		# without the loss by less than 5 s (measured 0.3 s lumped)
+		awk -v v="$v" 'BEGIN { exit !(v != "" && v < 5) }'
+		awk -v a="$ct" -v b="$c0" 'BEGIN { exit !(a >= b && a - b < 5) }'
+	done
+}
+
+@test "safety: two losses, two fallback episodes, each released; the approach resumes after each and couples below 5 km/h; a decoupling's 5 s loss resumes its opening" {
+	run -0 --separate-stderr "$TS" --model lumped --rate 10 --radio-loss 85:87 \
+	    --radio-loss 95:97 "$REF"
+	echo "$output" > out.csv
+	[[ "$stderr" == *"radio timeout at 85.19 s: the service brake fallback, 2 times, released 2"* ]]
+	# the second episode: the service level again 0.6 s after the
+	# second loss's start (timeout + reaction time, seen at the 0.1 s row)
+	t2=$(first_row 90 follower_brake 1 out.csv)
+	assert_close "$t2" 95.6 0 0.1
+	[ -n "$(first_row "$t2" follower_brake 0 out.csv)" ]
+	[ -n "$(metric coupling_time_s out.csv)" ]
+	# the coupler's 5 km/h (doc/controller.md section 17); measured 0.0036
+	awk -v v="$(metric contact_speed_kmh out.csv)" 'BEGIN { exit !(v < 5) }'
+	# The opening, re-timed forward past the reference's end (the gap
+	# grew beyond its 34 m), holds the end: the run to its end, separated.
+	"$BIN/gapref" --shape tanh --process decouple > dec.csv 2>/dev/null
+	run -0 --separate-stderr "$TS" --model lumped --rate 10 --process decouple \
+	    --radio-loss 120:125 dec.csv
+	[[ "$stderr" == *"released 1"* ]]
+	[[ "$stderr" != *"did not separate"* ]]
+	[ "$(echo "$output" | tail -1 | cut -d, -f1)" = 240 ]
 }
 
 @test "safety: a loss from t = 0 trips the fallback a timeout after the run's start, not at once" {
@@ -247,8 +358,14 @@ sim_metrics() {
 	run -0 --separate-stderr "$TS" --model lumped --duration 20 --leader-brake 5 "$REF"
 	[[ "$stderr" == *"trainsim: the coupling was abandoned by the brake event: the trains did not couple"* ]]
 	[[ "$stderr" != *"warning: the trains did not couple"* ]]
-	run -0 --separate-stderr "$TS" --model lumped --duration 20 --radio-loss 5:8 "$REF"
+	# A loss to the run's end keeps the fallback on: given up too.
+	run -0 --separate-stderr "$TS" --model lumped --duration 20 --radio-loss 5:20 "$REF"
 	[[ "$stderr" == *"the coupling was abandoned by the brake event"* ]]
+	# A loss that ends releases the fallback: the approach resumes, and a
+	# run too short to couple is warned about.
+	run -0 --separate-stderr "$TS" --model lumped --duration 20 --radio-loss 5:8 "$REF"
+	[[ "$stderr" == *"released 1"* ]]
+	[[ "$stderr" == *"warning: the trains did not couple within the run"* ]]
 	# A loss shorter than the timeout brakes nothing: the approach goes
 	# on, and a run too short to couple is warned about as before.
 	run -0 --separate-stderr "$TS" --model lumped --duration 20 --radio-loss 5:5.1 "$REF"
