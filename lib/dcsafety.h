@@ -14,19 +14,28 @@
  *  - A brake message: the first delivered message whose brake level is
  *    not none is known at the control instant it arrives; the follower
  *    applies the same level its reaction time later.
- *  - A stale link: while the freshest message is older than the radio
- *    timeout, the fallback: an emergency brake its reaction time after
- *    the timeout expired.  The age counts from the run's start for the
- *    message sent before the run (the trains were in radio contact up
- *    to then), so a loss window from t = 0 trips the fallback a timeout
- *    after 0, as any loss.
- *  - Once the follower's brake is on it stays on to standstill and after:
- *    when messages return the approach is over and the follower stays
- *    stopped (an emergency brake is not released before standstill; a
- *    new coupling needs a new plan).  The controller's output is not
- *    used from then on; the controller is kept current with the applied
- *    command by dcctl_track, which adapts nothing (the friction brake is
- *    no part of its plant model: the resistance estimate is frozen).
+ *  - A stale link: once the freshest message is older than the radio
+ *    timeout, the fallback: the full service brake (the level of
+ *    --leader-brake T:service) its reaction time after the timeout
+ *    expired.  The age counts from the run's start for the message sent
+ *    before the run (the trains were in radio contact up to then), so a
+ *    loss window from t = 0 trips the fallback a timeout after 0, as any
+ *    loss.
+ *  - The resume (dcsafety_resume): when, the fallback on and no brake
+ *    message known, a fresh message (no older than the timeout) without
+ *    a brake level arrives, the fallback's brake is released (the
+ *    friction target back to 0, the brake's lag does the rest) and the
+ *    controller takes the command back; the scenario re-times its
+ *    reference to the gap the follower has (dcsim.h).  A later loss
+ *    trips the fallback again (a new episode).  A fallback whose brake
+ *    was not yet due when messages returned is cancelled.
+ *  - A brake message's brake (the leader braking) stays on to standstill
+ *    and after, the stronger of it and a fallback's: it is never
+ *    released (a new coupling needs a new plan).  While a brake owns
+ *    the command the controller's output is not used; the controller is
+ *    kept current with the applied command by dcctl_track, which adapts
+ *    nothing (the friction brake is no part of its plant model: the
+ *    resistance estimate is frozen).
  *  - With worst_case, from the leader's brake instant until its own brake
  *    starts the follower commands its maximum traction (the safe-braking
  *    model's case); otherwise its controller runs on until then.
@@ -118,9 +127,9 @@ int dcsafety_resume(struct dcsafety *s, const struct comms *c, double t_s,
  * instant its brake is due (its reaction time after the message or the
  * timeout; LATCHED 1 while the end couplers are latched: the leader's
  * level from its instant, the train line).  dcsafety_lost_at: 1 when a message sent at T_S is
- * lost.  dcsafety_abandoned: 1 once a brake has taken the approach over
- * (the leader braking, or the follower's brake due), so that a coupling
- * that did not happen was given up on purpose.
+ * lost.  dcsafety_abandoned: 1 while a brake holds the approach (the
+ * leader braking, or the follower's brake due and not released), so
+ * that a coupling that did not happen was given up on purpose.
  */
 int dcsafety_has_event(const struct dcsafety *s);
 void dcsafety_levels(const struct dcsafety *s, double t_s, int latched,

@@ -165,6 +165,9 @@ retime(struct dcsim *d, double t_s)
 
 	d->ref_shift_s = t_s - t_ref;
 	d->restart_ctl = 1;
+	/* A cold start: the gap estimate rode on the stale messages' capped
+	 * extrapolation through the loss; start it at the measurement. */
+	d->ctl.tracking = 0;
 }
 
 void

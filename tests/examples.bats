@@ -126,21 +126,26 @@ setup() {
 	[ "${lines[2]}" = "exp,0.4,0.045,0,0,0,,,,,,0,1" ]
 }
 
-@test "examples/safety-radio.sh: a 2 s loss where the approach closes fastest trips the fallback: no contact, no coupling, the run to its end (lumped, seed 1)" {
+@test "examples/safety-radio.sh: a 2 s loss where the approach closes fastest trips the fallback: released, no failed case, coupled a little later (lumped, seed 1)" {
 	SEEDS=1 LOSSES=2 CASES=tanh:couple:90 TRAINSIM_OPTS="--model lumped" \
 	    run -0 --separate-stderr bash "$TOP/examples/safety-radio.sh"
 	assert_line --index 0 "shape,process,loss_from_s,loss_s,cases,min_gap_m,contacts,max_contact_speed_kmh,impacts_runs,couplings,mean_coupling_or_decoupling_s,mean_comfort_jerk_mps3,mean_comfort_jerk_10s_mps3,rescued,failed"
 	# without the loss: coupled, touching at a few hundredths of a km/h
 	[[ "${lines[1]}" == tanh,couple,,0,1,*,1,*,0,1,* ]]
-	# the loss: no contact, no coupling, no failed case (dcsweep names a
-	# run that fails), a gap left of more than 10 m (measured 14.73 m)
-	[[ "${lines[2]}" == tanh,couple,90,2,1,*,0,,0,0,,*,,0,0 ]]
-	awk -v g="$(echo "${lines[2]}" | cut -d, -f6)" 'BEGIN { exit !(g > 10) }'
+	# the loss: one contact (the resumed coupling), coupled, no failed
+	# case (dcsweep names a run that fails)
+	[[ "${lines[2]}" == tanh,couple,90,2,1,*,1,*,0,1,*,*,*,0,0 ]]
+	# its contact below the coupler's 5 km/h (measured 0.0027 km/h)
+	awk -v v="$(echo "${lines[2]}" | cut -d, -f8)" 'BEGIN { exit !(v < 5) }'
 	# seed 1's stream: the follower's brake the timeout plus the reaction
 	# after the loss's start (90 + 0.2 + 0.4 s, seen at the 0.01 s
-	# control instant), and its stop
-	assert_line --index 3 "shape,process,loss_from_s,loss_s,fallback_t_s,stop_s,stop_m,gap_at_stop_m"
-	[[ "${lines[4]}" == tanh,couple,90,2,90.59*,*,*,* ]]
+	# control instant), one episode released, the brake demanded for
+	# about the rest of the loss (measured 1.46 s), the coupling later
+	# than without the loss by less than 5 s (measured 0.3 s)
+	assert_line --index 3 "shape,process,loss_from_s,loss_s,fallback_t_s,episodes,released,brake_s,extra_s,contact_speed_kmh,max_comfort_jerk_mps3,max_comfort_jerk_10s_mps3"
+	[[ "${lines[4]}" == tanh,couple,90,2,90.59*,1,1,*,*,*,*,* ]]
+	awk -v b="$(echo "${lines[4]}" | cut -d, -f8)" -v x="$(echo "${lines[4]}" | cut -d, -f9)" \
+	    'BEGIN { exit !(b > 1.2 && b < 1.6 && x >= 0 && x < 5) }'
 }
 
 @test "examples/safety-after.sh: a brake after the coupling keeps the train latched, a brake during the opening is summarised (lumped, seed 1)" {

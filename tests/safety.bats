@@ -201,7 +201,7 @@ metric() { "$BIN/metrics" "$2" | csv_col "$1"; }
 	assert_close "$t2" 95.6 0 0.1
 	[ -n "$(first_row "$t2" follower_brake 0 out.csv)" ]
 	[ -n "$(metric coupling_time_s out.csv)" ]
-	# the coupler's 5 km/h (doc/controller.md section 17); measured 0.0036
+	# the coupler's 5 km/h (doc/controller.md section 17); measured 0.0032
 	awk -v v="$(metric contact_speed_kmh out.csv)" 'BEGIN { exit !(v < 5) }'
 	# The opening, re-timed forward past the reference's end (the gap
 	# grew beyond its 34 m), holds the end: the run to its end, separated.
