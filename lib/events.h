@@ -24,8 +24,9 @@
  *       later; in the safe-braking model's worst case (full traction
  *       until then) the closing speed gained is (at + ab) * (timeout +
  *       tr) = 2.2 * 0.6 = 1.32 m/s (4.75 km/h), below the coupler's
- *       5 km/h (a timeout above 0.231 s would exceed it)
- *       (doc/controller.md section 17).
+ *       5 km/h (a timeout above 0.231 s would exceed it), for a
+ *       fallback as hard as the leader's brake; the service fallback
+ *       (dcsafety.h) is not (doc/controller.md section 17).
  *   --worst-case
  *       the follower at full traction until its own brake starts (the
  *       safe-braking model's case); the caller sets worst_case = 1.
