@@ -387,7 +387,7 @@ help_safety(FILE *f)
 	cli_help_line(f, "--reaction-time s", "the follower's reaction to a brake "
 	    "message or a timeout, s (default %g)", EVENTS_REACTION_DEFAULT_S);
 	cli_help_line(f, "--radio-timeout s", "message age beyond which the follower "
-	    "brakes in emergency, s (default %g)", EVENTS_TIMEOUT_DEFAULT_S);
+	    "brakes (service), s (default %g)", EVENTS_TIMEOUT_DEFAULT_S);
 	cli_help_line(f, "--worst-case", "the follower at full traction from the "
 	    "leader's brake until its own");
 }
@@ -867,7 +867,8 @@ report_safety(const struct dcsafety *s, const struct comms *c)
 		warnx("leader brake at %s s", numfmt_text(s->ev.leader_brake_t_s).s);
 	if (!isnan(s->t_fallback_s))
 		warnx("radio timeout at %s s: the service brake fallback, %d times, "
-		    "released %d", numfmt_text(s->t_fallback_s).s, s->n_fallback, s->n_resume);
+		    "released %d", numfmt_text(s->t_fallback_s).s, s->n_fallback,
+		    s->n_resume);
 	if (!isnan(s->t_follower_brake_s)) {
 		if (s->ev.have_leader_brake && s->leader_braking && !isnan(s->t_known_s))
 			warnx("follower brake at %.3f s: the message received at %.3f s, "
@@ -990,8 +991,7 @@ main(int argc, char *argv[])
 		fprintf(stderr, "trainsim: --integrator %s --dt %s: %ld steps, %ld "
 		    "right-hand-side evaluations, %ld stage solves, %d cars\n",
 		    ode_integrator(a.integrator)->name, numfmt_text(a.cfg.dt_s).s,
-		    r->s.step, nrhs, nsolve,
-		    r->s.train.n);
+		    r->s.step, nrhs, nsolve, r->s.train.n);
 	}
 	free_run(r);
 	return 0;
