@@ -94,6 +94,7 @@ first_row() {
 metric() { "$BIN/metrics" "$2" | csv_col "$1"; }
 
 @test "safety: a 2 s radio loss during the approach: the service brake fallback, released when messages return, no contact, then the trains couple, both models" {
+	cd "$BATS_TEST_TMPDIR"
 	# 90 s after the transition instead of 30: the resumed approach starts
 	# again from the 34 m hold (the gap grew beyond it) and couples about
 	# 42 s later than without the loss.
@@ -138,6 +139,7 @@ metric() { "$BIN/metrics" "$2" | csv_col "$1"; }
 }
 
 @test "safety: a loss shorter than the timeout (0.1 s) trips no fallback: no follower brake, the coupling as without the loss" {
+	cd "$BATS_TEST_TMPDIR"
 	run -0 --separate-stderr "$TS" --model lumped --rate 10 "$REF"
 	echo "$output" > plain.csv
 	run -0 --separate-stderr "$TS" --model lumped --rate 10 --radio-loss 90:90.1 "$REF"
@@ -153,6 +155,7 @@ metric() { "$BIN/metrics" "$2" | csv_col "$1"; }
 }
 
 @test "safety: a leader brake during the fallback turns it into the leader's brake to standstill, never released" {
+	cd "$BATS_TEST_TMPDIR"
 	run -0 --separate-stderr "$TS" --model lumped --rate 10 --radio-loss 40:42 \
 	    --leader-brake 41:emergency "$REF"
 	echo "$output" > out.csv
@@ -173,6 +176,7 @@ metric() { "$BIN/metrics" "$2" | csv_col "$1"; }
 }
 
 @test "safety: a 2 s loss where the approach closes fastest (90 s): the resumed approach couples below the coupler's 5 km/h, a few tenths of a second late, both models" {
+	cd "$BATS_TEST_TMPDIR"
 	for m in lumped 2d; do
 		run -0 --separate-stderr "$TS" --model "$m" --rate 10 "$REF"
 		echo "$output" > plain.csv
@@ -191,6 +195,7 @@ metric() { "$BIN/metrics" "$2" | csv_col "$1"; }
 }
 
 @test "safety: two losses, two fallback episodes, each released; the approach resumes after each and couples below 5 km/h; a decoupling's 5 s loss resumes its opening" {
+	cd "$BATS_TEST_TMPDIR"
 	run -0 --separate-stderr "$TS" --model lumped --rate 10 --radio-loss 85:87 \
 	    --radio-loss 95:97 "$REF"
 	echo "$output" > out.csv
