@@ -866,11 +866,12 @@ report_safety(const struct dcsafety *s, const struct comms *c)
 	if (s->ev.have_leader_brake && s->leader_braking)
 		warnx("leader brake at %s s", numfmt_text(s->ev.leader_brake_t_s).s);
 	if (!isnan(s->t_fallback_s))
-		warnx("radio timeout at %s s: the service brake fallback, %d times, "
-		    "released %d", numfmt_text(s->t_fallback_s).s, s->n_fallback,
-		    s->n_resume);
+		warnx("radio timeout at %s s: the %s fallback, episodes %d, released "
+		    "%d", numfmt_text(s->t_fallback_s).s, s->bp.fallback_level == 2 ?
+		    "emergency" : "service", s->n_fallback, s->n_resume);
 	if (!isnan(s->t_follower_brake_s)) {
-		if (s->ev.have_leader_brake && s->leader_braking && !isnan(s->t_known_s))
+		if (s->ev.have_leader_brake && s->leader_braking && !isnan(s->t_known_s)
+		    && s->t_follower_brake_s >= s->ev.leader_brake_t_s)
 			warnx("follower brake at %.3f s: the message received at %.3f s, "
 			    "%.3f s after the leader's brake", s->t_follower_brake_s,
 			    s->t_known_s, s->t_follower_brake_s - s->ev.leader_brake_t_s);

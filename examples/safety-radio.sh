@@ -10,7 +10,7 @@
 # the fallback (seed 1's stream: the follower's brake), the smallest gap
 # (coupling: before it; decoupling: from the decoupling on), the
 # contacts and the largest contact speed, the impacts after a release,
-# the couplings (the fallback's service brake is released when messages
+# the couplings (the fallback's brake is released when messages
 # return and the approach resumes), the mean coupling or decoupling time
 # and comfort jerk (over the run and within 10 s of the coupling or
 # decoupling), the cases that failed after a contact (rescued, counted)
@@ -82,7 +82,7 @@ for c in $cases; do
 			continue
 		fi
 		tb=$(sed -n 's/^trainsim: follower brake at \([0-9.]*\) s.*/\1/p' "$tmp/err")
-		n=$(sed -n 's/^trainsim: radio timeout at .*, \([0-9]*\) times, released \([0-9]*\)/\1,\2/p' "$tmp/err")
+		n=$(sed -n 's/^trainsim: radio timeout at .* fallback, episodes \([0-9]*\), released \([0-9]*\)/\1,\2/p' "$tmp/err")
 		awk -F, -v OFS=, -v p="$shape,$proc,$t" -v w="$w" -v tb="$tb" -v n="${n:-0,0}" \
 		    -v t0="$t0" -v t1="$(cost_time "$proc" "$tmp/m.csv")" \
 		    -v jr="$(cost_col max_comfort_jerk_mps3 "$tmp/m.csv")" \
@@ -154,7 +154,7 @@ done
 {
 	png_terminal 800 500 "$dir/safety-radio.png"
 	cat <<GP
-set title "Radio loss, seed 1: $first (the follower's service brake fallback, then the resumed approach)"
+set title "Radio loss, seed 1: $first (the follower's emergency fallback, then the resumed approach)"
 set xlabel "time, s"
 set ylabel "gap, m (to 40 m)"
 set yrange [0:40]

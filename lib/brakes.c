@@ -20,6 +20,7 @@ brakes_params_default(struct brakes_params *p)
 	p->tau_s = 0.6;
 	p->adhesion = 0.15;
 	p->v_band_mps = 0.05;
+	p->fallback_level = 2;
 }
 
 const char *
@@ -38,6 +39,8 @@ brakes_params_check(const struct brakes_params *p)
 	if (!isfinite(p->v_band_mps) || !(p->v_band_mps > 0) ||
 	    p->v_band_mps > 1)
 		return "standstill speed band must be in (0, 1] m/s";
+	if (p->fallback_level != 1 && p->fallback_level != 2)
+		return "fallback level must be 1 (full service) or 2 (emergency)";
 	return NULL;
 }
 

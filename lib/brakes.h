@@ -69,6 +69,8 @@ struct brakes_params {
 	double tau_s;           /* 0.6: build-up lag (90% in 1.38 s) */
 	double adhesion;        /* 0.15: braking adhesion limit, lumped model */
 	double v_band_mps;      /* 0.05: the smooth sign's speed band */
+	double fallback_level;  /* 2: the radio fallback brakes in emergency
+	                         * (d0's case), 1: at the full service level */
 };
 
 /* The train the blending spreads the force over, n cars front to rear. */

@@ -133,8 +133,14 @@ dcsafety_follower(struct dcsafety *s, const struct comms *c, double t_s,
 	}
 	if (!latched && !s->fallback &&
 	    link_age_s(c, t_s) > s->ev.radio_timeout_s) {
-		/* the fallback: the full service brake, releasable */
+		/* the fallback, releasable: the emergency brake (the leader may
+		 * be braking so: d0's case) or the full service one */
 		struct brakes_demand d = { BRAKES_SERVICE, 1.0 };
+
+		if (s->bp.fallback_level == 2) {
+			d.level = BRAKES_EMERGENCY;
+			d.fraction = 0.0;
+		}
 
 		s->fallback = 1;
 		s->n_fallback++;

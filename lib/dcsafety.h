@@ -15,7 +15,8 @@
  *    not none is known at the control instant it arrives; the follower
  *    applies the same level its reaction time later.
  *  - A stale link: once the freshest message is older than the radio
- *    timeout, the fallback: the full service brake (the level of
+ *    timeout, the fallback: the emergency brake (brakes.fallback_level
+ *    2, the default: d0's case) or the full service brake (1; the level of
  *    --leader-brake T:service) its reaction time after the timeout
  *    expired.  The age counts from the run's start for the message sent
  *    before the run (the trains were in radio contact up to then), so a

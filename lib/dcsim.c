@@ -153,6 +153,29 @@ ref_time(const struct dcsim *d, double t_s)
 }
 
 /*
+ * After the resume of a coupling, while the follower is still slower than
+ * the leader (VL_MPS, the message's) the gap keeps opening: the shift
+ * follows it, never back, so that the approach goes on from the gap the
+ * follower has once it closes again at the reference's rate, instead of
+ * catching up a gap error at whatever speed the controller reaches.
+ */
+static void
+follow_gap(struct dcsim *d, double t_s, double vl_mps, double vf_mps)
+{
+	double t_ref, shift;
+
+	if (!(vl_mps > vf_mps)) {
+		d->recovering = 0;
+		return;
+	}
+	t_ref = dcref_time_at_gap(d->ref, d->gap_meas_m - d->p.rg_m,
+	    ref_time(d, t_s));
+	shift = t_s - t_ref;
+	if (shift > d->ref_shift_s)
+		d->ref_shift_s = shift;
+}
+
+/*
  * The resume after the radio fallback at T_S: the shift that puts
  * reference + rg on the measured gap (dcsim.h), searched near the
  * reference's present instant.
@@ -164,6 +187,7 @@ retime(struct dcsim *d, double t_s)
 	    ref_time(d, t_s));
 
 	d->ref_shift_s = t_s - t_ref;
+	d->recovering = d->p.process == COUPLING_COUPLE;
 	d->restart_ctl = 1;
 	/* A cold start: the gap estimate rode on the stale messages' capped
 	 * extrapolation through the loss; start it at the measurement. */
@@ -405,6 +429,8 @@ dcsim_follower_command(void *ctx, const struct sim_observation *o)
 	d->last_ctl_t_s = o->t_s;
 	if (dcsafety_resume(&d->safety, &d->comms, o->t_s, dcsim_coupled(d)))
 		retime(d, o->t_s);
+	else if (d->recovering)
+		follow_gap(d, o->t_s, vl, o->follower_v_mps);
 	if (gap_target(d, o->t_s, shape) != 0)
 		return o->follower_command_N;
 	schedule_update(d, o->t_s);

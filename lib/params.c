@@ -101,6 +101,7 @@ static const struct key model_keys[] = {
 	{ "brakes.tau_s", MF(brakes.tau_s), K_POS, "s", BRAKE },
 	{ "brakes.adhesion", MF(brakes.adhesion), K_RATIO, "1", "wet rail (doc/controller.md section 17)" },
 	{ "brakes.v_band_mps", MF(brakes.v_band_mps), K_POS, "m/s", BRAKE },
+	{ "brakes.fallback_level", MF(brakes.fallback_level), K_POS, "1", "emergency: d0's case (doc/safety.md)" },
 	{ "train.control_period_s", MF(control_period_s), K_POS, "s", OURS },
 	{ "train.g_mps2", MF(g_mps2), K_POS, "m/s^2", "standard" },
 };

@@ -93,7 +93,7 @@ first_row() {
 # metric NAME STREAM: metrics' column NAME for STREAM.
 metric() { "$BIN/metrics" "$2" | csv_col "$1"; }
 
-@test "safety: a 2 s radio loss during the approach: the service brake fallback, released when messages return, no contact, then the trains couple, both models" {
+@test "safety: a 2 s radio loss during the approach: the emergency fallback, released when messages return, no contact, then the trains couple, both models; the service fallback at its rate" {
 	cd "$BATS_TEST_TMPDIR"
 	# 90 s after the transition instead of 30: the resumed approach starts
 	# again from the 34 m hold (the gap grew beyond it) and couples about
@@ -106,22 +106,24 @@ metric() { "$BIN/metrics" "$2" | csv_col "$1"; }
 		echo "$stderr"
 		# The last message before 40 s is 0.2 s old at the 40.2 s control
 		# instant; the brake follows the 0.4 s reaction time later.
-		[[ "$stderr" == *"radio timeout at 40.2 s: the service brake fallback, 1 times, released 1"* ]]
+		[[ "$stderr" == *"radio timeout at 40.2 s: the emergency fallback, episodes 1, released 1"* ]]
 		[[ "$stderr" == *"follower brake at 40.6 s"* ]]
 		[[ "$stderr" == *"200 radio messages lost"* ]]
 		[[ "$stderr" != *"abandoned"* ]]
-		# The service level (1) from 40.6 s; released once the message
-		# sent at 42 s has arrived (within the delay bound 0.125 s, seen
-		# at the next 0.1 s output row), never demanded again.
-		[ "$(at 40.7 follower_brake "$out")" = 1 ]
-		[ "$(at 42 follower_brake "$out")" = 1 ]
+		# The emergency level (2, brakes.fallback_level) from 40.6 s;
+		# released once the message sent at 42 s has arrived (within the
+		# delay bound 0.125 s, seen at the next 0.1 s output row), never
+		# demanded again.
+		[ "$(at 40.7 follower_brake "$out")" = 2 ]
+		[ "$(at 42 follower_brake "$out")" = 2 ]
 		tr=$(first_row 41 follower_brake 0 "$out")
 		echo "$m: released by $tr s"
 		assert_close "$tr" 42.1 0 0.1
-		[ -z "$(first_row "$tr" follower_brake 1 "$out")" ]
-		# The service rate 0.9 m/s^2 (brakes.h) at 41.5 s, within 0.1 m/s^2
-		# (the resistance, the build-up's lag: measured 0.88 lumped).
-		assert_close "$(at 41.5 f1_acc_mps2 "$out")" -0.9 0 0.1
+		[ -z "$(first_row "$tr" follower_brake 2 "$out")" ]
+		# 0.9 s into the emergency brake's first-order build-up (1.2 m/s^2,
+		# tau 0.6 s: 1.2 (1 - exp(-1.5)) = 0.93 m/s^2) at 41.5 s, within
+		# 0.1 m/s^2 (the resistance; measured 0.95 lumped, 0.97 2D).
+		assert_close "$(at 41.5 f1_acc_mps2 "$out")" -0.93 0 0.1
 		# No contact during the loss and its recovery: more than 30 m of
 		# gap up to 100 s.
 		min=$(awk -F, -v c="$(col gap_m "$out")" 'NR > 1 && $1 <= 100 && (m == "" || $c < m) { m = $c } END { print m }' "$out")
@@ -136,6 +138,18 @@ metric() { "$BIN/metrics" "$2" | csv_col "$1"; }
 		awk -v v="$(metric unplanned_contact_speed_kmh "$out")" 'BEGIN { exit !(v < 5) }'
 		[ "$(tail -1 "$out" | cut -d, -f1)" = 240 ]
 	done
+	# brakes.fallback_level 1: the full service level, the dynamic brake
+	# first (no lag): 0.9 m/s^2 (brakes.h) at 41.5 s within 0.1 m/s^2
+	# (measured 0.88), released alike.
+	run -0 --separate-stderr "$TS" --model lumped --rate 10 --radio-loss 40:42 \
+	    --set brakes.fallback_level=1 long.csv
+	echo "$output" > service.csv
+	[[ "$stderr" == *"radio timeout at 40.2 s: the service fallback, episodes 1, released 1"* ]]
+	[ "$(at 40.7 follower_brake service.csv)" = 1 ]
+	assert_close "$(at 41.5 f1_acc_mps2 service.csv)" -0.9 0 0.1
+	assert_close "$(first_row 41 follower_brake 0 service.csv)" 42.1 0 0.1
+	run -2 "$TS" --model lumped --set brakes.fallback_level=3 long.csv
+	assert_output --partial "fallback level must be 1 (full service) or 2 (emergency)"
 }
 
 @test "safety: a loss shorter than the timeout (0.1 s) trips no fallback: no follower brake, the coupling as without the loss" {
@@ -157,10 +171,10 @@ metric() { "$BIN/metrics" "$2" | csv_col "$1"; }
 @test "safety: a leader brake during the fallback turns it into the leader's brake to standstill, never released" {
 	cd "$BATS_TEST_TMPDIR"
 	run -0 --separate-stderr "$TS" --model lumped --rate 10 --radio-loss 40:42 \
-	    --leader-brake 41:emergency "$REF"
+	    --leader-brake 41:emergency --set brakes.fallback_level=1 "$REF"
 	echo "$output" > out.csv
 	echo "$stderr"
-	[[ "$stderr" == *"the service brake fallback, 1 times, released 0"* ]]
+	[[ "$stderr" == *"the service fallback, episodes 1, released 0"* ]]
 	[[ "$stderr" == *"abandoned by the brake event"* ]]
 	# The fallback's service level first; the message sent at 42 s tells
 	# the leader's emergency brake: the follower, braking already, takes
@@ -173,6 +187,34 @@ metric() { "$BIN/metrics" "$2" | csv_col "$1"; }
 	[ -z "$(first_row "$te" follower_brake 0 out.csv)" ]
 	[ -z "$(first_row "$te" follower_brake 1 out.csv)" ]
 	awk -v v="$(tail -1 out.csv | cut -d, -f"$(col follower_v_mps out.csv)")" 'BEGIN { exit !(v < 0.05) }'
+	# The default emergency fallback: the leader's message keeps it on,
+	# never released, to rest.
+	run -0 --separate-stderr "$TS" --model lumped --rate 10 --radio-loss 40:42 \
+	    --leader-brake 41:emergency "$REF"
+	echo "$output" > out2.csv
+	[[ "$stderr" == *"the emergency fallback, episodes 1, released 0"* ]]
+	[ "$(at 40.7 follower_brake out2.csv)" = 2 ]
+	[ -z "$(first_row 40.7 follower_brake 0 out2.csv)" ]
+	awk -v v="$(tail -1 out2.csv | cut -d, -f"$(col follower_v_mps out2.csv)")" 'BEGIN { exit !(v < 0.05) }'
+}
+
+@test "safety: a 5 s loss where the exp approach closes fastest (55 s): the reference follows the opening gap until the follower closes again, the coupling at the designed contact speed, both models" {
+	cd "$BATS_TEST_TMPDIR"
+	"$BIN/gapref" --shape exp --process couple --post 150 > long.csv 2>/dev/null
+	for m in lumped 2d; do
+		run -0 --separate-stderr "$TS" --model "$m" --duration 160 --radio-loss 55:60 long.csv
+		echo "$output" > lost.csv
+		[[ "$stderr" == *"released 1"* ]]
+		v=$(metric contact_speed_kmh lost.csv)
+		ct=$(metric coupling_time_s lost.csv)
+		echo "$m: coupled at $ct s at $v km/h"
+		# The designed approach's contact, 0.03 km/h without a loss
+		# (doc/safety.md), within 0.2 km/h: measured 0.018 lumped, 0.037
+		# 2D; re-timed at the resume alone it met the leader at 6.5 km/h,
+		# over the coupler's 5 km/h.
+		awk -v v="$v" 'BEGIN { exit !(v != "" && v < 0.2) }'
+		[ -n "$ct" ]
+	done
 }
 
 @test "safety: a 2 s loss where the approach closes fastest (90 s): the resumed approach couples below the coupler's 5 km/h, a few tenths of a second late, both models" {
@@ -199,10 +241,10 @@ metric() { "$BIN/metrics" "$2" | csv_col "$1"; }
 	run -0 --separate-stderr "$TS" --model lumped --rate 10 --radio-loss 85:87 \
 	    --radio-loss 95:97 "$REF"
 	echo "$output" > out.csv
-	[[ "$stderr" == *"radio timeout at 85.19 s: the service brake fallback, 2 times, released 2"* ]]
-	# the second episode: the service level again 0.6 s after the
+	[[ "$stderr" == *"radio timeout at 85.19 s: the emergency fallback, episodes 2, released 2"* ]]
+	# the second episode: the emergency level again 0.6 s after the
 	# second loss's start (timeout + reaction time, seen at the 0.1 s row)
-	t2=$(first_row 90 follower_brake 1 out.csv)
+	t2=$(first_row 90 follower_brake 2 out.csv)
 	assert_close "$t2" 95.6 0 0.1
 	[ -n "$(first_row "$t2" follower_brake 0 out.csv)" ]
 	[ -n "$(metric coupling_time_s out.csv)" ]
