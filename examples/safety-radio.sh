@@ -26,6 +26,7 @@
 #        SEEDS=5, LOSSES="0.1 0.2 0.5 1 2 5", CASES="tanh:couple:90
 #        exp:couple:55 tanh:decouple:30 exp:decouple:30 tanh:decouple:120
 #        exp:decouple:55"; extra trainsim options in $TRAINSIM_OPTS;
+#        POST=90 s (a coupling's run past its transition);
 #        JOBS=n for dcsweep -j
 [ -n "${BASH_VERSION:-}" ] || exec bash "$0" "$@"    # sh x.sh too: pipefail
 set -euo pipefail
@@ -60,11 +61,15 @@ for c in $cases; do
 	for l in $losses; do
 		lw="$lw $t:$(awk -v t="$t" -v l="$l" 'BEGIN { printf "%.6g", t + l }')"
 	done
+	# a coupling's run 90 s past the transition (gapref --post): a long
+	# loss's resumed approach couples up to 40 s late
+	post=30
+	[ "$proc" != couple ] || post=${POST:-90}
 	sweep_each "$tmp/all.csv" "$tmp/failed.csv" radio-loss "$wins$lw" \
-	    shape="$shape" process="$proc" seed=1.."$seeds"
+	    shape="$shape" process="$proc" post="$post" seed=1.."$seeds"
 	# seed 1's stream: the fallback's brake and what the loss cost
 	# against the run without it
-	gapref --shape "$shape" --process "$proc" --quiet >"$tmp/ref.csv"
+	gapref --shape "$shape" --process "$proc" --post "$post" --quiet >"$tmp/ref.csv"
 	for w in none $lw; do
 		lo=(--radio-loss "$w")
 		[ "$w" != none ] || lo=()

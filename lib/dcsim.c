@@ -153,25 +153,28 @@ ref_time(const struct dcsim *d, double t_s)
 }
 
 /*
- * After the resume of a coupling, while the follower is still slower than
- * the leader (VL_MPS, the message's) the gap keeps opening: the shift
- * follows it, never back, so that the approach goes on from the gap the
- * follower has once it closes again at the reference's rate, instead of
- * catching up a gap error at whatever speed the controller reaches.
+ * After the resume the follower, out of its brake, is slower than the
+ * leader (VL_MPS, the message's): the gap opens faster than the
+ * reference does (a coupling's falls).  Until it no longer does, the
+ * shift follows the gap, one way only (a coupling's back, a decoupling's
+ * forward), so that the process goes on from the gap the follower has
+ * once it moves at the reference's rate, instead of the controller
+ * catching up a growing error at whatever speed it reaches.
  */
 static void
 follow_gap(struct dcsim *d, double t_s, double vl_mps, double vf_mps)
 {
 	double t_ref, shift;
 
-	if (!(vl_mps > vf_mps)) {
+	if (!(vl_mps - vf_mps > d->ref_now[1])) {
 		d->recovering = 0;
 		return;
 	}
 	t_ref = dcref_time_at_gap(d->ref, d->gap_meas_m - d->p.rg_m,
 	    ref_time(d, t_s));
 	shift = t_s - t_ref;
-	if (shift > d->ref_shift_s)
+	if (d->p.process == COUPLING_COUPLE ? shift > d->ref_shift_s :
+	    shift < d->ref_shift_s)
 		d->ref_shift_s = shift;
 }
 
@@ -187,7 +190,7 @@ retime(struct dcsim *d, double t_s)
 	    ref_time(d, t_s));
 
 	d->ref_shift_s = t_s - t_ref;
-	d->recovering = d->p.process == COUPLING_COUPLE;
+	d->recovering = 1;
 	d->restart_ctl = 1;
 	/* A cold start: the gap estimate rode on the stale messages' capped
 	 * extrapolation through the loss; start it at the measurement. */

@@ -127,8 +127,8 @@ struct dcsim {
 	/* The reference's time shift: it is read at t - ref_shift_s (0 until
 	 * a resume after the radio fallback re-times it, dcsim.c). */
 	double ref_shift_s;
-	/* A coupling's approach after a resume while the gap still opens
-	 * (the follower slower than the leader): the shift follows the gap. */
+	/* After a resume, while the gap opens faster than the reference
+	 * does (the follower slower than the leader): the shift follows it. */
 	int recovering;
 	int failed;                     /* the reference ran out */
 	char err[256];
