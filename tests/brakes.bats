@@ -10,9 +10,6 @@ setup() {
 	BC="$TBIN/brakes_check"
 }
 
-# kv NAME: the value of NAME=... in $output.
-kv() { echo "$output" | tr ' ' '\n' | sed -n "s/^$1=//p"; }
-
 @test "brakes: the build-up follows the closed form of the first-order lag (RK4 within 1e-12)" {
 	run -0 "$BC" step
 	# 90% at tau*ln 10 = 1.3816 s for tau = 0.6 s (closed form).

@@ -22,9 +22,6 @@ pm() {
 # v NAME: the field NAME of the summary row in $output.
 v() { echo "$output" | csv_col "$1"; }
 
-# kv NAME: the value of NAME=... in $output.
-kv() { echo "$output" | tr ' ' '\n' | sed -n "s/^$1=//p"; }
-
 # below A B: A < B (numbers), with a message naming both.
 below() {
 	awk -v a="$1" -v b="$2" 'BEGIN { if (a == "" || !(a + 0 < b + 0)) { printf "expected %s < %s\n", a, b; exit 1 } }'

@@ -10,8 +10,6 @@ setup() {
 	EV="$TBIN/events_check"
 }
 
-kv() { echo "$output" | tr ' ' '\n' | sed -n "s/^$1=//p"; }
-
 # refuse MESSAGE ARGS...: events_check ARGS exits 2 with exactly MESSAGE.
 refuse() {
 	local msg="$1"

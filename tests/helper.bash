@@ -78,3 +78,7 @@ run_man_examples() {
 long_study() {
 	[ -z "${DYNCOUPLE_QUICK:-}" ] || skip "a long study: make check runs it, make check-quick does not"
 }
+
+# kv NAME: the value of NAME=... in $output (the unit-check programs'
+# "name=value" reports).
+kv() { echo "$output" | tr ' ' '\n' | sed -n "s/^$1=//p"; }

@@ -11,8 +11,6 @@ setup() {
 	CL="$TBIN/comms_loss"
 }
 
-kv() { echo "$output" | tr ' ' '\n' | sed -n "s/^$1=//p"; }
-
 @test "radio loss: exactly the 152 messages sent in [2, 3.5) and [6, 6.02) are lost, under both policies, disturbances on and off" {
 	for d in on off; do
 		for pol in latest inorder; do
